@@ -1,0 +1,1 @@
+"""nh_sim: simulators and controllers for nonholonomic systems (Bloch, ch. 1)."""

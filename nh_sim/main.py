@@ -1,0 +1,49 @@
+"""Console-script entry points, one per executable (``ros2 run nh_sim <name>``)."""
+
+from __future__ import annotations
+
+import sys
+
+import rclpy
+from rclpy._rclpy_pybind11 import RCLError
+from rclpy.executors import ExternalShutdownException
+
+from nh_sim.models import VerticalDisk
+from nh_sim.nodes.parameters import ParameterError
+
+
+def run_node(executable: str, make_node, args=None) -> int:
+    """Spin the node built by ``make_node(name)`` until shutdown; 2 on a bad parameter."""
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = make_node(executable)
+        rclpy.spin(node)
+    except ParameterError as error:
+        print(f'{executable}: {error}', file=sys.stderr)
+        return 2
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except RCLError:
+        if node is not None and node.context.ok():
+            raise  # a real failure; after a signal, a callback in flight may see this
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def simulator(model_class, executable: str):
+    """The entry point of the simulator of ``model_class``."""
+    def main(args=None) -> int:
+        from nh_sim.nodes.sim_node import SimNode
+        return run_node(executable, lambda name: SimNode(model_class, name), args)
+    main.__doc__ = f'Run the {model_class.__name__} simulator node ({executable}).'
+    return main
+
+
+disk_sim = simulator(VerticalDisk, 'disk_sim')
+
+if __name__ == '__main__':
+    sys.exit(disk_sim())

@@ -1,0 +1,6 @@
+"""Pure-numpy models of nonholonomic and mechanical systems, one file each."""
+
+from nh_sim.models.base import Model, Outputs, PhysicalParameter
+from nh_sim.models.vertical_disk import VerticalDisk
+
+__all__ = ['Model', 'Outputs', 'PhysicalParameter', 'VerticalDisk']

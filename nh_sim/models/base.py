@@ -1,0 +1,172 @@
+"""The Model contract shared by every simulated system.
+
+A model is an immutable object holding validated physical parameters and the
+equations of one mechanical system. It knows nothing of ROS: the generic
+simulator node (:mod:`nh_sim.nodes.sim_node`) turns any model into a node.
+
+A model class declares:
+
+* ``parameters`` -- the physical parameters, each a :class:`PhysicalParameter`
+  with its SI unit in the description and its admissible range;
+* ``state_names`` -- the order of the state vector ``x`` (and of the node's
+  ``initial_state`` parameter);
+* ``input_names`` -- the efforts of the dynamic mode, in the order of
+  ``effort_cmd`` (the node's read-only ``actuated_joints``);
+* ``joint_names`` -- the joints reported on ``joint_states``;
+* ``twist_fields`` -- the ``geometry_msgs/Twist`` fields the kinematic mode can
+  realise, in the order of the kinematic input vector ``v`` (empty: no
+  kinematic mode);
+* ``modes`` -- the modes the model supports.
+
+and implements ``rhs(x, u)`` (dynamic mode), ``kinematic(x, v)`` and
+``kinematic_state(x, v)`` (kinematic mode), ``energy(x)`` and ``outputs(x)``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import ClassVar, Mapping
+
+import numpy as np
+
+
+@dataclasses.dataclass(frozen=True)
+class PhysicalParameter:
+    """A scalar physical parameter with an admissible closed range.
+
+    ``description`` states the symbol of the text and the SI unit.
+    """
+
+    name: str
+    default: float
+    low: float
+    high: float
+    description: str
+
+    def problem(self, value: object) -> str | None:
+        """Return why ``value`` is not admissible, or None if it is."""
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return f'{self.name} must be a number, got {value!r}'
+        if not math.isfinite(value):
+            return f'{self.name} must be finite, got {value}'
+        if not self.low <= value <= self.high:
+            return f'{self.name} = {value} is outside [{self.low}, {self.high}]'
+        return None
+
+
+@dataclasses.dataclass(frozen=True)
+class Outputs:
+    """What a simulator publishes about one state.
+
+    The pose is the reference point's position in the odometry frame and the
+    orientation as a unit quaternion (w, x, y, z); the twist is expressed in
+    the body frame (REP-105 ``base_link``); the joints follow ``joint_names``.
+    """
+
+    position: tuple[float, float, float]
+    orientation: tuple[float, float, float, float]
+    linear_velocity: tuple[float, float, float]
+    angular_velocity: tuple[float, float, float]
+    joint_positions: tuple[float, ...]
+    joint_velocities: tuple[float, ...]
+
+
+def planar_outputs(x: float, y: float, yaw: float, forward: float, lateral: float,
+                   yaw_rate: float, joint_positions=(), joint_velocities=()) -> Outputs:
+    """Outputs of a vehicle moving in the plane (SE(2)): pose and body twist."""
+    half = 0.5 * yaw
+    return Outputs(
+        position=(float(x), float(y), 0.0),
+        orientation=(math.cos(half), 0.0, 0.0, math.sin(half)),
+        linear_velocity=(float(forward), float(lateral), 0.0),
+        angular_velocity=(0.0, 0.0, float(yaw_rate)),
+        joint_positions=tuple(float(q) for q in joint_positions),
+        joint_velocities=tuple(float(q) for q in joint_velocities),
+    )
+
+
+class Model:
+    """Base class: parameter validation and the shape of the contract."""
+
+    name: ClassVar[str] = ''
+    parameters: ClassVar[tuple[PhysicalParameter, ...]] = ()
+    state_names: ClassVar[tuple[str, ...]] = ()
+    input_names: ClassVar[tuple[str, ...]] = ()
+    joint_names: ClassVar[tuple[str, ...]] = ()
+    twist_fields: ClassVar[tuple[str, ...]] = ()
+    modes: ClassVar[tuple[str, ...]] = ('dynamic',)
+
+    def __init__(self, **values: float) -> None:
+        known = {p.name for p in self.parameters}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ValueError(f'unknown parameter(s) {unknown} for {type(self).__name__}')
+        merged = {p.name: p.default for p in self.parameters}
+        merged.update(values)
+        reason = self.problem(merged)
+        if reason is not None:
+            raise ValueError(reason)
+        for key, value in merged.items():
+            object.__setattr__(self, key, float(value))
+
+    def __setattr__(self, key, value):
+        raise AttributeError(f'{type(self).__name__} is immutable; use with_parameters()')
+
+    @classmethod
+    def problem(cls, values: Mapping[str, float]) -> str | None:
+        """Return why the parameter set ``values`` is not admissible, or None."""
+        for parameter in cls.parameters:
+            reason = parameter.problem(values[parameter.name])
+            if reason is not None:
+                return reason
+        return cls.consistency_problem(values)
+
+    @classmethod
+    def consistency_problem(cls, values: Mapping[str, float]) -> str | None:
+        """Relations between parameters (e.g. I1 > I2 > I3); none by default."""
+        return None
+
+    @property
+    def parameter_values(self) -> dict[str, float]:
+        return {p.name: getattr(self, p.name) for p in self.parameters}
+
+    def with_parameters(self, **changes: float) -> 'Model':
+        """A copy with some parameters changed (validated like the constructor)."""
+        return type(self)(**{**self.parameter_values, **changes})
+
+    def default_state(self) -> np.ndarray:
+        """The state the simulator starts from unless ``initial_state`` is given."""
+        return np.zeros(len(self.state_names))
+
+    def state_problem(self, x: np.ndarray) -> str | None:
+        """Why the state ``x`` cannot be simulated (wrong size, non-finite), or None."""
+        if len(x) != len(self.state_names):
+            return (f'a state has {len(self.state_names)} values '
+                    f'{list(self.state_names)}, got {len(x)}')
+        if not np.all(np.isfinite(x)):
+            return 'a state must be finite'
+        return None
+
+    def rhs(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Dynamic mode: dx/dt under the efforts ``u`` (order ``input_names``)."""
+        raise NotImplementedError
+
+    def kinematic(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Kinematic mode: dx/dt under the velocity inputs ``v`` (order ``twist_fields``)."""
+        raise NotImplementedError
+
+    def kinematic_state(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """The state ``x`` with its velocity coordinates set to realise ``v``."""
+        raise NotImplementedError
+
+    def energy(self, x: np.ndarray) -> float:
+        raise NotImplementedError
+
+    def outputs(self, x: np.ndarray) -> Outputs:
+        raise NotImplementedError
+
+    def joint_efforts(self, u: np.ndarray) -> tuple[float, ...]:
+        """The effort on each joint of ``joint_names`` from the inputs ``u``."""
+        index = {name: i for i, name in enumerate(self.input_names)}
+        return tuple(float(u[index[j]]) if j in index else 0.0 for j in self.joint_names)

@@ -1,0 +1,310 @@
+"""The one generic simulator node: any :class:`~nh_sim.models.base.Model` on ROS 2 topics.
+
+Interface (DESIGN.md §2): ``cmd_vel`` (kinematic mode) or ``effort_cmd``
+(dynamic mode) in; ``odom``, ``joint_states``, ``/diagnostics`` and optionally
+``/clock`` out; ``~/reset`` service. Simulation time starts at 0, advances
+``real_time_factor`` × wall time (0: as fast as possible) in fixed steps of
+``dt`` and stamps every message. Command age for ``cmd_vel_timeout`` is
+measured in simulation time, as Gazebo's drive plugins do.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import Counter
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Twist, TwistStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+from std_srvs.srv import Empty
+
+from nh_sim.integrators import INTEGRATORS
+from nh_sim.models.base import Model
+from nh_sim.nodes import msgs
+from nh_sim.nodes.parameters import ParameterError, Spec, declare
+
+QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+DIAGNOSTICS_PERIOD = 1.0  # s of wall time
+MAX_BACKLOG_PUBLISH_PERIODS = 10  # a stalled timer drops sim time beyond this
+DEFAULT_POSE_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
+DEFAULT_TWIST_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
+
+
+def common_specs(model: type[Model]) -> list[Spec]:
+    """The parameters every simulator node has, then the model's physical ones."""
+    specs = [
+        Spec('mode', model.modes[0], 'kinematic: cmd_vel sets the velocities; dynamic: '
+             'effort_cmd sets the efforts', read_only=True, choices=model.modes),
+        Spec('dt', 0.001, 'integration step (s)', 1e-6, 0.1, read_only=True),
+        Spec('integrator', 'rk4', 'fixed-step integrator', read_only=True,
+             choices=tuple(INTEGRATORS)),
+        Spec('publish_rate', 50.0, 'odom/joint_states rate in simulation time (Hz)',
+             0.1, 10000.0, read_only=True),
+        Spec('real_time_factor', 1.0, 'simulation time per wall time; 0 runs as fast '
+             'as possible', 0.0, 1000.0),
+        Spec('cmd_vel_timeout', 0.5, 'commands older than this (s, simulation time) '
+             'are dropped: the vehicle stops, efforts are zeroed; 0 disables', 0.0, 3600.0),
+        Spec('initial_state', [float(v) for v in model().default_state()],
+             'the state at start and after ~/reset, in the order of state_names'),
+        Spec('state_names', list(model.state_names), 'the order of the state vector',
+             read_only=True),
+        Spec('actuated_joints', list(model.input_names),
+             'the order of the values of effort_cmd', read_only=True),
+        Spec('odom_frame_id', 'odom', 'frame of the odometry pose', read_only=True),
+        Spec('base_frame_id', 'base_link', 'frame of the odometry twist', read_only=True),
+        Spec('pose_covariance_diagonal', DEFAULT_POSE_COVARIANCE,
+             'diagonal of the odom pose covariance (x, y, z, roll, pitch, yaw)'),
+        Spec('twist_covariance_diagonal', DEFAULT_TWIST_COVARIANCE,
+             'diagonal of the odom twist covariance (vx, vy, vz, wx, wy, wz)'),
+        Spec('enable_stamped_cmd_vel', False, 'cmd_vel is geometry_msgs/TwistStamped',
+             read_only=True),
+        Spec('publish_clock', False, 'publish the simulation time on /clock', read_only=True),
+    ]
+    specs += [Spec(p.name, float(p.default), p.description, p.low, p.high)
+              for p in model.parameters]
+    return specs
+
+
+class SimNode(Node):
+    """Simulates one model at a fixed step and serves it on topics."""
+
+    def __init__(self, model_class: type[Model], node_name: str, **node_kwargs) -> None:
+        super().__init__(node_name, **node_kwargs)
+        self._model_class = model_class
+        values = declare(self, common_specs(model_class))
+        problem = self._problem(values)
+        if problem is not None:
+            raise ParameterError(*problem)
+        self._mode = values['mode']
+        self._dt = values['dt']
+        self._step = INTEGRATORS[values['integrator']]
+        self._steps_per_publish = max(1, round(1.0 / (values['publish_rate'] * self._dt)))
+        self._frame_id = values['odom_frame_id']
+        self._child_frame_id = values['base_frame_id']
+        self._apply(values)
+
+        self._state = np.array(self._initial_state, dtype=float)
+        self._step_count = 0
+        self._fault = None
+        self._rejected = Counter()
+        self._dropped_steps = 0
+        self._accepted = Counter()
+        self._kinematic = self._mode == 'kinematic'
+        width = len(model_class.twist_fields if self._kinematic else model_class.input_names)
+        self._command = np.zeros(width)
+        self._command_time = 0.0
+        self._timed_out = True
+
+        self._odom_pub = self.create_publisher(Odometry, 'odom', QOS)
+        self._joint_pub = (self.create_publisher(JointState, 'joint_states', QOS)
+                           if model_class.joint_names else None)
+        self._clock_pub = (self.create_publisher(Clock, '/clock', QOS)
+                           if values['publish_clock'] else None)
+        self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
+        if not self._kinematic:
+            self.create_subscription(Float64MultiArray, 'effort_cmd', self._on_effort, QOS)
+        elif values['enable_stamped_cmd_vel']:
+            self.create_subscription(TwistStamped, 'cmd_vel',
+                                     lambda msg: self._on_twist(msg.twist), QOS)
+        else:
+            self.create_subscription(Twist, 'cmd_vel', self._on_twist, QOS)
+        self.create_service(Empty, '~/reset', self._on_reset)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.add_post_set_parameters_callback(
+            lambda _: self._apply({name: self.get_parameter(name).value
+                                   for name in self._runtime_names()}))
+
+        self._timer = None
+        self._restart_timer()
+        self._diagnostics_window = (time.monotonic(), 0.0)
+        self.create_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
+        self._publish()
+        self.get_logger().info(
+            f'{model_class.__name__} in {self._mode} mode, dt={self._dt} s, '
+            f'state {list(model_class.state_names)}')
+
+    # --- parameters -------------------------------------------------------------
+
+    def _runtime_names(self) -> list[str]:
+        return [s.name for s in common_specs(self._model_class) if not s.read_only]
+
+    def _problem(self, values: dict) -> tuple[str, str] | None:
+        """(name, reason) of the first inconsistent value, or None."""
+        for name in ('pose_covariance_diagonal', 'twist_covariance_diagonal'):
+            if name in values:
+                diagonal = np.asarray(values[name], dtype=float)
+                if diagonal.shape != (6,) or not np.all(np.isfinite(diagonal)) \
+                        or np.any(diagonal < 0):
+                    return name, 'needs 6 finite non-negative values'
+        if 'initial_state' in values:
+            reason = self._model_class().state_problem(
+                np.asarray(values['initial_state'], dtype=float))
+            if reason is not None:
+                return 'initial_state', reason
+        model = getattr(self, '_model', None) or self._model_class()
+        physical = {name: values.get(name, value)
+                    for name, value in model.parameter_values.items()}
+        reason = self._model_class.problem(physical)
+        if reason is not None:
+            return reason.split()[0], reason
+        return None
+
+    def _on_set_parameters(self, parameters) -> SetParametersResult:
+        values = {p.name: p.value for p in parameters}
+        for spec in common_specs(self._model_class):
+            if spec.name in values:
+                reason = spec.problem(values[spec.name])
+                if reason is not None:
+                    return SetParametersResult(successful=False,
+                                               reason=f'{spec.name}: {reason}')
+        problem = self._problem(values)
+        if problem is not None:
+            return SetParametersResult(successful=False, reason=f'{problem[0]}: {problem[1]}')
+        return SetParametersResult(successful=True)
+
+    def _apply(self, values: dict) -> None:
+        """Take the run-time parameters into use (after they were validated)."""
+        self._model = self._model_class(
+            **{p.name: values[p.name] for p in self._model_class.parameters})
+        self._initial_state = list(values['initial_state'])
+        self._timeout = values['cmd_vel_timeout']
+        self._pose_covariance = list(values['pose_covariance_diagonal'])
+        self._twist_covariance = list(values['twist_covariance_diagonal'])
+        rate_changed = getattr(self, '_real_time_factor', None) != values['real_time_factor']
+        self._real_time_factor = values['real_time_factor']
+        if rate_changed and getattr(self, '_timer', None) is not None:
+            self._restart_timer()
+
+    # --- simulation ---------------------------------------------------------------
+
+    @property
+    def sim_time(self) -> float:
+        return self._step_count * self._dt
+
+    def _restart_timer(self) -> None:
+        if self._timer is not None:
+            self.destroy_timer(self._timer)
+        publish_period = self._steps_per_publish * self._dt
+        wall_period = publish_period / self._real_time_factor if self._real_time_factor else 0.0
+        self._wall_anchor = (time.monotonic(), self._step_count)
+        self._timer = self.create_timer(wall_period, self._on_tick)
+
+    def _on_tick(self) -> None:
+        """Advance to the sim time that wall time (× real_time_factor) asks for."""
+        if self._real_time_factor:
+            wall_start, step_start = self._wall_anchor
+            elapsed = (time.monotonic() - wall_start) * self._real_time_factor
+            target = step_start + int(math.floor(elapsed / self._dt + 1e-9))
+            backlog = MAX_BACKLOG_PUBLISH_PERIODS * self._steps_per_publish
+            if target - self._step_count > backlog:
+                self._dropped_steps += target - self._step_count - backlog
+                self._wall_anchor = (time.monotonic(), self._step_count)
+                target = self._step_count + backlog
+        else:
+            target = self._step_count + self._steps_per_publish
+        while self._step_count < target and self.context.ok():
+            self._advance()
+            if self._step_count % self._steps_per_publish == 0:
+                self._publish()
+
+    def _advance(self) -> None:
+        """One integration step with the current (or timed-out) command."""
+        self._step_count += 1
+        if self._fault is not None:
+            return
+        if (self._timeout > 0 and not self._timed_out
+                and self.sim_time - self._command_time > self._timeout):
+            self._timed_out = True
+            self._command = np.zeros_like(self._command)
+            self.get_logger().info('command timed out: '
+                                   + ('stopping' if self._kinematic else 'zeroing efforts'))
+        model = self._model
+        if self._kinematic:
+            state = model.kinematic_state(self._state, self._command)
+            new_state = self._step(model.kinematic, state, self._command, self._dt)
+        else:
+            new_state = self._step(model.rhs, self._state, self._command, self._dt)
+        if not np.all(np.isfinite(new_state)):
+            self._fault = f'non-finite state at t={self.sim_time:.6f} s; integration stopped'
+            self.get_logger().error(self._fault + ' (call ~/reset)')
+            return
+        self._state = new_state
+
+    def _publish(self) -> None:
+        stamp = msgs.time_msg(self.sim_time)
+        outputs = self._model.outputs(self._state)
+        self._odom_pub.publish(msgs.odometry(outputs, stamp, self._frame_id,
+                                             self._child_frame_id, self._pose_covariance,
+                                             self._twist_covariance))
+        if self._joint_pub is not None:
+            efforts = (np.zeros(len(self._model.joint_names)) if self._kinematic
+                       else self._model.joint_efforts(self._command))
+            self._joint_pub.publish(msgs.joint_state(outputs, efforts,
+                                                     self._model.joint_names, stamp))
+        if self._clock_pub is not None:
+            self._clock_pub.publish(Clock(clock=stamp))
+
+    # --- commands and services ----------------------------------------------------------
+
+    def _accept(self, topic: str, command, reason: str | None) -> None:
+        if reason is not None:
+            self._rejected[topic] += 1
+            self.get_logger().warning(f'rejected {topic}: {reason}', throttle_duration_sec=1.0)
+            return
+        self._accepted[topic] += 1
+        self._command = command
+        self._command_time = self.sim_time
+        self._timed_out = False
+
+    def _on_twist(self, twist: Twist) -> None:
+        command, reason = msgs.twist_to_input(twist, self._model.twist_fields)
+        self._accept('cmd_vel', command, reason)
+
+    def _on_effort(self, msg: Float64MultiArray) -> None:
+        command, reason = msgs.efforts_to_input(msg.data, self._model.input_names)
+        self._accept('effort_cmd', command, reason)
+
+    def _on_reset(self, request, response):
+        self._state = np.array(self._initial_state, dtype=float)
+        self._command = np.zeros_like(self._command)
+        self._timed_out = True
+        self._fault = None
+        self.get_logger().info(f'reset to {self._initial_state}')
+        self._publish()
+        return response
+
+    def _publish_diagnostics(self) -> None:
+        wall_start, sim_start = self._diagnostics_window
+        now = time.monotonic()
+        achieved = (self.sim_time - sim_start) / max(now - wall_start, 1e-9)
+        self._diagnostics_window = (now, self.sim_time)
+        status = DiagnosticStatus(name=f'{self.get_fully_qualified_name()}: simulator',
+                                  hardware_id=self._model_class.name)
+        if self._fault is not None:
+            status.level, status.message = DiagnosticStatus.ERROR, self._fault
+        else:
+            status.level, status.message = DiagnosticStatus.OK, 'running'
+        values = {
+            'mode': self._mode,
+            'sim_time': f'{self.sim_time:.6f}',
+            'real_time_factor': f'{achieved:.3f}',
+            'real_time_factor_target': f'{self._real_time_factor:g}',
+            'energy': f'{self._model.energy(self._state):.9g}',
+            'rejected_cmd_vel': str(self._rejected['cmd_vel']),
+            'rejected_effort_cmd': str(self._rejected['effort_cmd']),
+            'accepted_commands': str(sum(self._accepted.values())),
+            'dropped_steps': str(self._dropped_steps),
+            'command_timed_out': str(self._timed_out),
+        }
+        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        array = DiagnosticArray(status=[status])
+        array.header.stamp = msgs.time_msg(self.sim_time)
+        self._diagnostics_pub.publish(array)

@@ -1,0 +1,39 @@
+"""Test isolation and the network rule (DEVELOPERS.md).
+
+Before anything imports rclpy: DDS discovery is confined to this host and the
+session gets its own random ROS domain, so parallel runs never cross and no
+discovery traffic reaches the external network.
+"""
+
+import os
+import random
+
+os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+os.environ['ROS_DOMAIN_ID'] = str(random.SystemRandom().randint(1, 100))
+os.environ.pop('ROS_STATIC_PEERS', None)
+os.environ.setdefault('RCUTILS_LOGGING_BUFFERED_STREAM', '0')
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture
+def ros_context():
+    """A fresh rclpy Context for one test, shut down afterwards."""
+    import rclpy
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        yield context
+    finally:
+        context.try_shutdown()
+
+
+@pytest.fixture
+def probe(ros_context):
+    """A probe node (see :mod:`rosutil`) in the test's own context."""
+    from rosutil import Probe
+    node = Probe(ros_context)
+    try:
+        yield node
+    finally:
+        node.close()

@@ -1,0 +1,148 @@
+"""Helpers for integration tests: a probe node and started executables.
+
+Every wait is bounded, every process is started in its own process group and
+stopped by that group, and nothing here outlives its test module.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import uuid
+from collections import defaultdict
+from pathlib import Path
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rcl_interfaces.srv import SetParameters
+
+QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+BIN = Path(sys.executable).parent
+REPO = Path(__file__).resolve().parents[1]
+
+
+class Probe:
+    """A test node with its own executor: listen, publish, call, wait (bounded)."""
+
+    def __init__(self, context) -> None:
+        self.node = rclpy.create_node(f'probe_{uuid.uuid4().hex[:8]}', context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.inbox = defaultdict(list)
+        self.subscriptions = {}
+
+    def listen(self, msg_type, topic: str) -> list:
+        """Subscribe to ``topic``; messages go to the returned list as they arrive."""
+        if topic not in self.subscriptions:
+            self.subscriptions[topic] = self.node.create_subscription(
+                msg_type, topic, self.inbox[topic].append, QOS)
+        return self.inbox[topic]
+
+    def publisher(self, msg_type, topic: str, timeout: float = 10.0):
+        """A publisher on ``topic``, returned once a subscriber has matched."""
+        pub = self.node.create_publisher(msg_type, topic, QOS)
+        self.wait_for(lambda: pub.get_subscription_count() > 0, timeout,
+                      f'a subscriber on {topic}')
+        return pub
+
+    def wait_for(self, condition, timeout: float, what: str):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            result = condition()
+            if result:
+                return result
+            self.executor.spin_once(timeout_sec=0.02)
+        raise AssertionError(f'timed out after {timeout} s waiting for {what}')
+
+    def wait_messages(self, topic: str, count: int, timeout: float = 10.0) -> list:
+        """Wait until ``count`` more messages than now have arrived on ``topic``."""
+        box = self.inbox[topic]
+        target = len(box) + count
+        self.wait_for(lambda: len(box) >= target, timeout, f'{count} messages on {topic}')
+        return box[target - count:]
+
+    def spin_for(self, seconds: float) -> None:
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=0.01)
+
+    def call(self, srv_type, name: str, request, timeout: float = 10.0):
+        client = self.node.create_client(srv_type, name)
+        try:
+            self.wait_for(client.service_is_ready, timeout, f'service {name}')
+            future = client.call_async(request)
+            self.wait_for(future.done, timeout, f'the answer of {name}')
+            return future.result()
+        finally:
+            self.node.destroy_client(client)
+
+    def set_parameters(self, node_name: str, **values):
+        """Set parameters of a remote node; returns the list of SetParametersResult."""
+        request = SetParameters.Request(
+            parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        return self.call(SetParameters, f'{node_name}/set_parameters', request).results
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+
+
+def diagnostics_of(messages, name_part: str) -> dict | None:
+    """The key/values of the newest diagnostic status whose name contains ``name_part``."""
+    for array in reversed(messages):
+        for status in array.status:
+            if name_part in status.name:
+                return {kv.key: kv.value for kv in status.values} | {
+                    '_level': status.level, '_message': status.message}
+    return None
+
+
+class NodeProcess:
+    """An executable of this package run as a user would, in its own process group."""
+
+    def __init__(self, executable: str, *ros_args: str) -> None:
+        self.log = tempfile.NamedTemporaryFile(prefix=f'{executable}_', suffix='.log',
+                                               delete=False)
+        self.process = subprocess.Popen(
+            [str(BIN / executable), '--ros-args', *ros_args],
+            stdout=self.log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            start_new_session=True, cwd=REPO)
+
+    def running(self) -> bool:
+        return self.process.poll() is None
+
+    def output(self) -> str:
+        return Path(self.log.name).read_text(errors='replace')
+
+    def stop(self, timeout: float = 10.0) -> int:
+        """SIGINT to the group, then SIGKILL if it does not exit in ``timeout``."""
+        if self.process.poll() is None:
+            os.killpg(self.process.pid, signal.SIGINT)
+            try:
+                self.process.wait(timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.process.pid, signal.SIGKILL)
+                self.process.wait(timeout)
+        self.log.close()
+        os.unlink(self.log.name)
+        return self.process.returncode
+
+
+def run_to_exit(executable: str, *ros_args: str, timeout: float = 30.0):
+    """Run an executable that is expected to exit by itself; (returncode, output)."""
+    process = subprocess.Popen([str(BIN / executable), '--ros-args', *ros_args],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               stdin=subprocess.DEVNULL, start_new_session=True, text=True)
+    try:
+        output, _ = process.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        output, _ = process.communicate()
+        raise AssertionError(f'{executable} did not exit within {timeout} s:\n{output}')
+    return process.returncode, output

@@ -1,0 +1,11 @@
+"""The arrow points one way: models, integrators and control never import rclpy."""
+
+import subprocess
+import sys
+
+
+def test_math_layers_do_not_import_ros():
+    code = ('import sys, nh_sim.models, nh_sim.integrators, nh_sim.control; '
+            'bad = [m for m in sys.modules if m.startswith(("rclpy", "nh_sim.nodes"))]; '
+            'assert not bad, bad')
+    subprocess.run([sys.executable, '-c', code], check=True, timeout=60)
