@@ -4,17 +4,17 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from lagrange_dalembert import accelerations
-from nh_sim.integrators import rk4_step
+from lagrange_dalembert import LagrangeDalembert
 from nh_sim.models import VerticalDisk
+from nh_sim.simulation import Simulation
 
 
-def simulate(model, x0, u, dt, t_end, field=None):
-    field = field or model.rhs
-    x = np.array(x0, dtype=float)
-    for _ in range(int(round(t_end / dt))):
-        x = rk4_step(field, x, np.asarray(u, dtype=float), dt)
-    return x
+def simulate(model, x0, u, dt, t_end, mode='dynamic'):
+    """The final state of ``model`` from ``x0`` with the command ``u`` held."""
+    sim = Simulation(model, mode, dt, x0)
+    sim.command = np.asarray(u, dtype=float)
+    sim.run(t_end)
+    return sim.state
 
 
 def test_defaults_are_a_uniform_disk():
@@ -84,33 +84,37 @@ def test_kinematic_mode_is_1_4_6():
         + omega * np.array([0, 0, 1, 0])
     assert dx[:4] == pytest.approx(expected_q)
     assert disk.kinematic_state(x, [v, omega])[4:] == pytest.approx([omega, u1])
+    # over 5 s the simulated kinematic disk stays on the circle of radius v/omega
+    final = simulate(disk, x, [v, omega], 1e-3, 5.0, mode='kinematic')
+    centre = x[:2] + v / omega * np.array([-np.sin(x[2]), np.cos(x[2])])
+    assert np.hypot(*(final[:2] - centre)) == pytest.approx(abs(v / omega), abs=1e-12)
+    assert final[2] == pytest.approx(x[2] + omega * 5.0, abs=1e-12)
 
 
 def test_equations_rederived_from_lagrangian_and_constraints():
     """(1.4.4) from (1.4.1)–(1.4.3) with sympy, compared at random states."""
-    m, r, i_axle, j_diam = sp.symbols('m R I J', positive=True)
-    x, y, phi, theta = sp.symbols('x y phi theta')
-    xd, yd, phid, thetad = sp.symbols('xd yd phid thetad')
-    u_phi, u_theta = sp.symbols('u_phi u_theta')
-    lagrangian = (m * (xd**2 + yd**2) + i_axle * thetad**2 + j_diam * phid**2) / 2
-    constraints = [[1, 0, 0, -r * sp.cos(phi)], [0, 1, 0, -r * sp.sin(phi)]]
-    qdd, _ = accelerations(lagrangian, [x, y, phi, theta], [xd, yd, phid, thetad],
-                           constraints, [0, 0, u_phi, u_theta])
-    numeric = sp.lambdify([m, r, i_axle, j_diam, phi, thetad, phid, u_phi, u_theta],
-                          list(qdd), 'numpy')
+    m, r, i_axle, j_diam, u_phi, u_theta = sp.symbols('m R I J u_phi u_theta')
+    q = sp.symbols('x y phi theta')
+    qd = sp.symbols('xd yd phid thetad')
+    lagrangian = (m * (qd[0]**2 + qd[1]**2) + i_axle * qd[3]**2 + j_diam * qd[2]**2) / 2
+    constraints = [[1, 0, 0, -r * sp.cos(q[2])], [0, 1, 0, -r * sp.sin(q[2])]]
+    solve = LagrangeDalembert(lagrangian, q, qd, constraints, [0, 0, u_phi, u_theta],
+                              symbols=(m, r, i_axle, j_diam, u_phi, u_theta))
     rng = np.random.default_rng(7)
-    for _ in range(10):
+    for _ in range(20):
         params = dict(mass=rng.uniform(0.5, 3), radius=rng.uniform(0.05, 1),
                       inertia_axle=rng.uniform(0.01, 1), inertia_diameter=rng.uniform(0.01, 1))
         disk = VerticalDisk(**params)
-        state = rng.normal(size=6)
+        x, y, phi, theta, phi_dot, theta_dot = rng.normal(size=6)
         u = rng.normal(size=2)
-        dx = disk.rhs(state, u)
-        expected = numeric(*params.values(), state[2], state[5], state[4], *u)
-        # q = (x, y, φ, θ): φ'' and θ'' are dx[4], dx[5]; x'', y'' follow from the constraint
-        assert [dx[4], dx[5]] == pytest.approx([expected[2], expected[3]], rel=1e-10)
-        x_dd = disk.radius * (np.cos(state[2]) * dx[5] - np.sin(state[2]) * state[4] * state[5])
-        assert x_dd == pytest.approx(expected[0], rel=1e-9, abs=1e-12)
+        rolling = disk.radius * theta_dot
+        qdd, _ = solve([*params.values(), *u], [x, y, phi, theta],
+                       [rolling * np.cos(phi), rolling * np.sin(phi), phi_dot, theta_dot])
+        dx = disk.rhs([x, y, phi, theta, phi_dot, theta_dot], u)
+        assert [dx[4], dx[5]] == pytest.approx(qdd[2:], rel=1e-10)
+        # x'' from differentiating the model's constraint velocity
+        x_dd = disk.radius * (np.cos(phi) * dx[5] - np.sin(phi) * phi_dot * theta_dot)
+        assert x_dd == pytest.approx(qdd[0], rel=1e-9, abs=1e-12)
 
 
 @pytest.mark.parametrize('bad', [dict(mass=-1.0), dict(radius=0.0),

@@ -20,6 +20,9 @@ A model class declares:
 
 and implements ``rhs(x, u)`` (dynamic mode), ``kinematic(x, v)`` and
 ``kinematic_state(x, v)`` (kinematic mode), ``energy(x)`` and ``outputs(x)``.
+The simulator reaches a mode only through ``vector_field``, ``command_names``,
+``constrain``, ``fault`` and ``applied_efforts``, so a model with a mode of its
+own (the roller racer's prescribed gait) overrides those.
 """
 
 from __future__ import annotations
@@ -160,13 +163,38 @@ class Model:
         """The state ``x`` with its velocity coordinates set to realise ``v``."""
         raise NotImplementedError
 
+    # --- what the generic simulator asks of every model, per mode ---------------
+
+    def vector_field(self, mode: str):
+        """f(t, x, command) of ``mode``; t is the time since the mode (re)started."""
+        if mode == 'dynamic':
+            return lambda t, x, u: self.rhs(x, u)
+        if mode == 'kinematic':
+            return lambda t, x, v: self.kinematic(x, v)
+        raise ValueError(f'{type(self).__name__} has no mode {mode!r}')
+
+    def command_names(self, mode: str) -> tuple[str, ...]:
+        """The command vector of ``mode``: efforts, Twist fields, or none."""
+        return {'dynamic': self.input_names, 'kinematic': self.twist_fields}.get(mode, ())
+
+    def constrain(self, mode: str, x: np.ndarray, command: np.ndarray) -> np.ndarray:
+        """The state after a step (and at start): kinematic velocities set, limits enforced."""
+        return self.kinematic_state(x, command) if mode == 'kinematic' else x
+
+    def fault(self, x: np.ndarray) -> str | None:
+        """Why the simulation cannot go on from ``x`` (e.g. a fall), or None."""
+        return None
+
+    def applied_efforts(self, mode: str, t: float, x: np.ndarray,
+                        command: np.ndarray) -> tuple[float, ...]:
+        """The effort on each joint of ``joint_names`` (none in kinematic mode)."""
+        if mode != 'dynamic':
+            return (0.0,) * len(self.joint_names)
+        index = {name: i for i, name in enumerate(self.input_names)}
+        return tuple(float(command[index[j]]) if j in index else 0.0 for j in self.joint_names)
+
     def energy(self, x: np.ndarray) -> float:
         raise NotImplementedError
 
     def outputs(self, x: np.ndarray) -> Outputs:
         raise NotImplementedError
-
-    def joint_efforts(self, u: np.ndarray) -> tuple[float, ...]:
-        """The effort on each joint of ``joint_names`` from the inputs ``u``."""
-        index = {name: i for i, name in enumerate(self.input_names)}
-        return tuple(float(u[index[j]]) if j in index else 0.0 for j in self.joint_names)

@@ -27,6 +27,7 @@ from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty
 
 from nh_sim.integrators import INTEGRATORS
+from nh_sim.simulation import Simulation
 from nh_sim.models.base import Model
 from nh_sim.nodes import msgs
 from nh_sim.nodes.parameters import ParameterError, Spec, declare
@@ -85,23 +86,19 @@ class SimNode(Node):
             raise ParameterError(*problem)
         self._mode = values['mode']
         self._dt = values['dt']
-        self._step = INTEGRATORS[values['integrator']]
         self._steps_per_publish = max(1, round(1.0 / (values['publish_rate'] * self._dt)))
         self._frame_id = values['odom_frame_id']
         self._child_frame_id = values['base_frame_id']
+        self._sim = None
         self._apply(values)
-
-        self._state = np.array(self._initial_state, dtype=float)
-        self._step_count = 0
-        self._fault = None
+        self._sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
+                               values['integrator'])
         self._rejected = Counter()
         self._dropped_steps = 0
         self._accepted = Counter()
-        self._kinematic = self._mode == 'kinematic'
-        width = len(model_class.twist_fields if self._kinematic else model_class.input_names)
-        self._command = np.zeros(width)
         self._command_time = 0.0
         self._timed_out = True
+        self._reported_fault = None
 
         self._odom_pub = self.create_publisher(Odometry, 'odom', QOS)
         self._joint_pub = (self.create_publisher(JointState, 'joint_states', QOS)
@@ -109,12 +106,12 @@ class SimNode(Node):
         self._clock_pub = (self.create_publisher(Clock, '/clock', QOS)
                            if values['publish_clock'] else None)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
-        if not self._kinematic:
+        if self._mode == 'dynamic':
             self.create_subscription(Float64MultiArray, 'effort_cmd', self._on_effort, QOS)
-        elif values['enable_stamped_cmd_vel']:
+        elif self._mode == 'kinematic' and values['enable_stamped_cmd_vel']:
             self.create_subscription(TwistStamped, 'cmd_vel',
                                      lambda msg: self._on_twist(msg.twist), QOS)
-        else:
+        elif self._mode == 'kinematic':
             self.create_subscription(Twist, 'cmd_vel', self._on_twist, QOS)
         self.create_service(Empty, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
@@ -174,6 +171,8 @@ class SimNode(Node):
         """Take the run-time parameters into use (after they were validated)."""
         self._model = self._model_class(
             **{p.name: values[p.name] for p in self._model_class.parameters})
+        if self._sim is not None:
+            self._sim.model = self._model
         self._initial_state = list(values['initial_state'])
         self._timeout = values['cmd_vel_timeout']
         self._pose_covariance = list(values['pose_covariance_diagonal'])
@@ -185,68 +184,56 @@ class SimNode(Node):
 
     # --- simulation ---------------------------------------------------------------
 
-    @property
-    def sim_time(self) -> float:
-        return self._step_count * self._dt
-
     def _restart_timer(self) -> None:
         if self._timer is not None:
             self.destroy_timer(self._timer)
         publish_period = self._steps_per_publish * self._dt
         wall_period = publish_period / self._real_time_factor if self._real_time_factor else 0.0
-        self._wall_anchor = (time.monotonic(), self._step_count)
+        self._wall_anchor = (time.monotonic(), self._sim.steps)
         self._timer = self.create_timer(wall_period, self._on_tick)
 
     def _on_tick(self) -> None:
         """Advance to the sim time that wall time (× real_time_factor) asks for."""
+        sim = self._sim
         if self._real_time_factor:
             wall_start, step_start = self._wall_anchor
             elapsed = (time.monotonic() - wall_start) * self._real_time_factor
             target = step_start + int(math.floor(elapsed / self._dt + 1e-9))
             backlog = MAX_BACKLOG_PUBLISH_PERIODS * self._steps_per_publish
-            if target - self._step_count > backlog:
-                self._dropped_steps += target - self._step_count - backlog
-                self._wall_anchor = (time.monotonic(), self._step_count)
-                target = self._step_count + backlog
+            if target - sim.steps > backlog:
+                self._dropped_steps += target - sim.steps - backlog
+                self._wall_anchor = (time.monotonic(), sim.steps)
+                target = sim.steps + backlog
         else:
-            target = self._step_count + self._steps_per_publish
-        while self._step_count < target and self.context.ok():
-            self._advance()
-            if self._step_count % self._steps_per_publish == 0:
+            target = sim.steps + self._steps_per_publish
+        while sim.steps < target and self.context.ok():
+            self._check_timeout()
+            sim.step()
+            if sim.steps % self._steps_per_publish == 0:
                 self._publish()
+        if sim.fault is not None and sim.fault != self._reported_fault:
+            self._reported_fault = sim.fault
+            self.get_logger().error(f'{sim.fault} (call ~/reset)')
 
-    def _advance(self) -> None:
-        """One integration step with the current (or timed-out) command."""
-        self._step_count += 1
-        if self._fault is not None:
-            return
+    def _check_timeout(self) -> None:
+        sim = self._sim
         if (self._timeout > 0 and not self._timed_out
-                and self.sim_time - self._command_time > self._timeout):
+                and sim.time - self._command_time > self._timeout):
             self._timed_out = True
-            self._command = np.zeros_like(self._command)
+            sim.command = np.zeros_like(sim.command)
             self.get_logger().info('command timed out: '
-                                   + ('stopping' if self._kinematic else 'zeroing efforts'))
-        model = self._model
-        if self._kinematic:
-            state = model.kinematic_state(self._state, self._command)
-            new_state = self._step(model.kinematic, state, self._command, self._dt)
-        else:
-            new_state = self._step(model.rhs, self._state, self._command, self._dt)
-        if not np.all(np.isfinite(new_state)):
-            self._fault = f'non-finite state at t={self.sim_time:.6f} s; integration stopped'
-            self.get_logger().error(self._fault + ' (call ~/reset)')
-            return
-        self._state = new_state
+                                   + ('stopping' if self._mode == 'kinematic'
+                                      else 'zeroing efforts'))
 
     def _publish(self) -> None:
-        stamp = msgs.time_msg(self.sim_time)
-        outputs = self._model.outputs(self._state)
+        sim = self._sim
+        stamp = msgs.time_msg(sim.time)
+        outputs = self._model.outputs(sim.state)
         self._odom_pub.publish(msgs.odometry(outputs, stamp, self._frame_id,
                                              self._child_frame_id, self._pose_covariance,
                                              self._twist_covariance))
         if self._joint_pub is not None:
-            efforts = (np.zeros(len(self._model.joint_names)) if self._kinematic
-                       else self._model.joint_efforts(self._command))
+            efforts = sim.applied_efforts()
             self._joint_pub.publish(msgs.joint_state(outputs, efforts,
                                                      self._model.joint_names, stamp))
         if self._clock_pub is not None:
@@ -260,8 +247,8 @@ class SimNode(Node):
             self.get_logger().warning(f'rejected {topic}: {reason}', throttle_duration_sec=1.0)
             return
         self._accepted[topic] += 1
-        self._command = command
-        self._command_time = self.sim_time
+        self._sim.command = command
+        self._command_time = self._sim.time
         self._timed_out = False
 
     def _on_twist(self, twist: Twist) -> None:
@@ -273,10 +260,10 @@ class SimNode(Node):
         self._accept('effort_cmd', command, reason)
 
     def _on_reset(self, request, response):
-        self._state = np.array(self._initial_state, dtype=float)
-        self._command = np.zeros_like(self._command)
+        self._sim.command = np.zeros_like(self._sim.command)
+        self._sim.reset(self._initial_state)
         self._timed_out = True
-        self._fault = None
+        self._reported_fault = None
         self.get_logger().info(f'reset to {self._initial_state}')
         self._publish()
         return response
@@ -284,20 +271,21 @@ class SimNode(Node):
     def _publish_diagnostics(self) -> None:
         wall_start, sim_start = self._diagnostics_window
         now = time.monotonic()
-        achieved = (self.sim_time - sim_start) / max(now - wall_start, 1e-9)
-        self._diagnostics_window = (now, self.sim_time)
+        sim = self._sim
+        achieved = (sim.time - sim_start) / max(now - wall_start, 1e-9)
+        self._diagnostics_window = (now, sim.time)
         status = DiagnosticStatus(name=f'{self.get_fully_qualified_name()}: simulator',
                                   hardware_id=self._model_class.name)
-        if self._fault is not None:
-            status.level, status.message = DiagnosticStatus.ERROR, self._fault
+        if sim.fault is not None:
+            status.level, status.message = DiagnosticStatus.ERROR, sim.fault
         else:
             status.level, status.message = DiagnosticStatus.OK, 'running'
         values = {
             'mode': self._mode,
-            'sim_time': f'{self.sim_time:.6f}',
+            'sim_time': f'{sim.time:.6f}',
             'real_time_factor': f'{achieved:.3f}',
             'real_time_factor_target': f'{self._real_time_factor:g}',
-            'energy': f'{self._model.energy(self._state):.9g}',
+            'energy': f'{self._model.energy(sim.state):.9g}',
             'rejected_cmd_vel': str(self._rejected['cmd_vel']),
             'rejected_effort_cmd': str(self._rejected['effort_cmd']),
             'accepted_commands': str(sum(self._accepted.values())),
@@ -306,5 +294,5 @@ class SimNode(Node):
         }
         status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         array = DiagnosticArray(status=[status])
-        array.header.stamp = msgs.time_msg(self.sim_time)
+        array.header.stamp = msgs.time_msg(sim.time)
         self._diagnostics_pub.publish(array)

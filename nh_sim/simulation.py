@@ -1,0 +1,85 @@
+"""Fixed-step simulation of one model in one mode, without ROS.
+
+The simulator node wraps a :class:`Simulation`; tests, demos and benchmarks
+use it directly, so what they check is exactly what the node runs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from nh_sim.integrators import INTEGRATORS
+from nh_sim.models.base import Model
+
+
+class Simulation:
+    """State, time and the held command of ``model`` in ``mode``, stepped by ``dt``."""
+
+    def __init__(self, model: Model, mode: str, dt: float, initial_state=None,
+                 integrator: str = 'rk4') -> None:
+        if mode not in model.modes:
+            raise ValueError(f'{type(model).__name__} has no mode {mode!r}; '
+                             f'modes: {list(model.modes)}')
+        self.mode = mode
+        self.dt = float(dt)
+        self._step = INTEGRATORS[integrator]
+        self.steps = 0
+        self.model = model
+        self.command = np.zeros(len(model.command_names(mode)))
+        self.reset(model.default_state() if initial_state is None else initial_state)
+
+    @property
+    def model(self) -> Model:
+        return self._model
+
+    @model.setter
+    def model(self, model: Model) -> None:
+        """Swap in a model with new parameters; the state is kept."""
+        self._model = model
+        self._field = model.vector_field(self.mode)
+
+    @property
+    def time(self) -> float:
+        """Simulation time (s) since the start; it never runs backwards."""
+        return self.steps * self.dt
+
+    @property
+    def mode_time(self) -> float:
+        """Time since the last reset: the clock of prescribed motions (gaits)."""
+        return (self.steps - self._reset_step) * self.dt
+
+    def reset(self, state) -> None:
+        """Restart from ``state`` (validated by the model) and clear any fault."""
+        state = np.array(state, dtype=float)
+        reason = self._model.state_problem(state)
+        if reason is not None:
+            raise ValueError(reason)
+        self._reset_step = self.steps
+        self.state = self._model.constrain(self.mode, state, self.command)
+        self.fault = self._model.fault(self.state)
+
+    def step(self) -> None:
+        """Advance one step of ``dt``; a fault freezes the state, time goes on."""
+        t = self.mode_time
+        self.steps += 1
+        if self.fault is not None:
+            return
+        new = self._step(self._field, t, self.state, self.command, self.dt)
+        if not np.all(np.isfinite(new)):
+            self.fault = f'non-finite state at t={self.time:.6f} s; integration stopped'
+            return
+        self.state = self._model.constrain(self.mode, new, self.command)
+        self.fault = self._model.fault(self.state)
+
+    def run(self, duration: float, every: int = 1):
+        """Step for ``duration`` seconds; (times, states) sampled every ``every`` steps."""
+        times, states = [self.time], [self.state.copy()]
+        for i in range(1, int(round(duration / self.dt)) + 1):
+            self.step()
+            if i % every == 0:
+                times.append(self.time)
+                states.append(self.state.copy())
+        return np.array(times), np.array(states)
+
+    def applied_efforts(self) -> tuple[float, ...]:
+        return self._model.applied_efforts(self.mode, self.mode_time, self.state, self.command)
