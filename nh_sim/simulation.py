@@ -55,7 +55,7 @@ class Simulation:
         if reason is not None:
             raise ValueError(reason)
         self._reset_step = self.steps
-        self.state = self._model.constrain(self.mode, state, self.command)
+        self.state = self._model.constrain(self.mode, 0.0, state, self.command)
         self.fault = self._model.fault(self.state)
 
     def step(self) -> None:
@@ -68,7 +68,7 @@ class Simulation:
         if not np.all(np.isfinite(new)):
             self.fault = f'non-finite state at t={self.time:.6f} s; integration stopped'
             return
-        self.state = self._model.constrain(self.mode, new, self.command)
+        self.state = self._model.constrain(self.mode, self.mode_time, new, self.command)
         self.fault = self._model.fault(self.state)
 
     def run(self, duration: float, every: int = 1):

@@ -1,6 +1,8 @@
 """Pure-numpy models of nonholonomic and mechanical systems, one file each."""
 
 from nh_sim.models.base import Model, Outputs, PhysicalParameter
+from nh_sim.models.roller_racer import RollerRacer
+from nh_sim.models.sleigh import ChaplyginSleigh
 from nh_sim.models.vertical_disk import VerticalDisk
 
-__all__ = ['Model', 'Outputs', 'PhysicalParameter', 'VerticalDisk']
+__all__ = ['ChaplyginSleigh', 'Model', 'Outputs', 'PhysicalParameter', 'RollerRacer', 'VerticalDisk']

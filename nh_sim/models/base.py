@@ -177,8 +177,9 @@ class Model:
         """The command vector of ``mode``: efforts, Twist fields, or none."""
         return {'dynamic': self.input_names, 'kinematic': self.twist_fields}.get(mode, ())
 
-    def constrain(self, mode: str, x: np.ndarray, command: np.ndarray) -> np.ndarray:
-        """The state after a step (and at start): kinematic velocities set, limits enforced."""
+    def constrain(self, mode: str, t: float, x: np.ndarray, command: np.ndarray) -> np.ndarray:
+        """The state after a step ending at mode time ``t`` (and at start, t = 0):
+        kinematic velocities set, joint limits enforced, prescribed shapes imposed."""
         return self.kinematic_state(x, command) if mode == 'kinematic' else x
 
     def fault(self, x: np.ndarray) -> str | None:

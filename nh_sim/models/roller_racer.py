@@ -1,0 +1,201 @@
+"""The roller racer (Bloch, Nonholonomic Mechanics and Control, §1.11).
+
+Two planar bodies joined at a handlebar joint: body 1 (mass m, inertia I1,
+centre of mass (x, y), heading θ) and body 2 (massless, inertia I2) whose
+centre of mass lies d2 ahead of the joint, itself d1 ahead of body 1's centre
+of mass; φ is the handlebar angle. Each body rolls on a wheel pair at its
+centre of mass. The Lagrangian and constraints of §1.11 are
+
+    L = ½ m (x'² + y'²) + ½ I1 θ'² + ½ I2 (θ' + φ')²,
+    (x', y') = v (cos θ, sin θ),   v sin φ = c θ' + d2 φ',   c = d1 cos φ + d2.
+
+The text's form divides by sin φ and is singular at φ = 0, where the toy rides.
+Here the forward speed v of body 1 is a state, regular at φ = 0:
+θ' = (v sin φ − d2 φ')/c and, with Γ = ((d1 + d2 cos φ) v − d1 d2 sin φ φ') φ'/c,
+
+    Mt [v', φ''] = [−(I1+I2) sin φ Γ + c² Q_v,  c² u − (I2 d1 cos φ − I1 d2) Γ + c² Q_φ],
+    Mt = [[m c² + (I1+I2) sin² φ, (I2 d1 cos φ − I1 d2) sin φ],
+          [(I2 d1 cos φ − I1 d2) sin φ, I1 d2² + I2 d1² cos² φ]],
+
+where u is the handlebar torque and (Q_v, Q_φ) the generalised forces of the
+viscous wheel drag along the two constrained velocity directions: a drag
+−b·(rolling speed) at each wheel pair, body 2's rolling speed being
+v2 = g_v v + g_φ φ' with g_v = cos φ + d1 sin² φ / c, g_φ = −d1 d2 sin φ / c, so
+Q_v = −b (v + g_v v2), Q_φ = −b g_φ v2 and dE/dt = u φ' − b (v² + v2²).
+(Re-derived from L, the two no-slip constraints and the drag forces with sympy in
+test/test_roller_racer.py.)
+
+This (v, φ') chart fails only where c = 0, the jack-knife angle
+arccos(−d2/d1) (possible when d1 > d2). The state (state_names) is that chart,
+so instead of switching charts the handlebar joint limit ``phi_limit`` is
+required to keep c ≥ 5 % of d1 + d2: the joint stops the handlebar before the
+singular configuration. The stop is a plastic impact: φ' is set to 0 and the
+momentum conjugate to v is conserved, v⁺ = v⁻ + (Mt12/Mt11) φ'⁻.
+
+Modes: ``dynamic`` (effort_cmd = [u_phi]) and ``shape``, in which the handlebar
+follows the gait φ(t) = A sin(Ω t) and the torque it takes is reported.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
+
+MIN_JOINT_ARM_FRACTION = 0.05  # c(phi_limit) ≥ this × (d1 + d2)
+
+
+class RollerRacer(Model):
+    """Roller racer; state [x, y, theta, phi, v, phi_dot] of body 1 and the handlebar."""
+
+    name = 'roller_racer'
+    parameters = (
+        PhysicalParameter('mass', 1.0, 1e-6, 1e6, 'm: mass of body 1 (kg)'),
+        PhysicalParameter('inertia_body1', 0.1, 1e-9, 1e9,
+                          'I1: moment of inertia of body 1 about its centre of mass (kg m^2)'),
+        PhysicalParameter('inertia_body2', 0.05, 1e-9, 1e9,
+                          'I2: moment of inertia of body 2 about its centre of mass (kg m^2)'),
+        PhysicalParameter('d1', 0.5, 1e-6, 1e3,
+                          'd1: from the centre of mass of body 1 to the joint (m)'),
+        PhysicalParameter('d2', 0.2, 1e-6, 1e3,
+                          'd2: from the joint to the centre of mass of body 2 (m)'),
+        PhysicalParameter('phi_limit', 1.2, 0.01, math.pi - 0.01,
+                          'handlebar joint limit |phi| (rad)'),
+        PhysicalParameter('wheel_damping', 0.0, 0.0, 1e6,
+                          'b: viscous drag of each wheel pair on its rolling speed (N s/m)'),
+        PhysicalParameter('gait_amplitude', 0.5, 0.0, math.pi,
+                          'A: handlebar gait amplitude in shape mode (rad)'),
+        PhysicalParameter('gait_frequency', 2.0, 0.0, 1e3,
+                          'Omega: handlebar gait frequency in shape mode (rad/s)'),
+    )
+    state_names = ('x', 'y', 'theta', 'phi', 'v', 'phi_dot')
+    input_names = ('handlebar',)
+    joint_names = ('handlebar',)
+    modes = ('dynamic', 'shape')
+
+    @classmethod
+    def consistency_problem(cls, values):
+        d1, d2, limit = values['d1'], values['d2'], values['phi_limit']
+        arm = d1 * math.cos(limit) + d2
+        if arm < MIN_JOINT_ARM_FRACTION * (d1 + d2):
+            jack_knife = math.acos(-d2 / d1)
+            return (f'phi_limit {limit} reaches too close to the jack-knife angle '
+                    f'{jack_knife:.4f} rad of d1 = {d1}, d2 = {d2} (c = d1 cos phi + d2 '
+                    f'must stay >= {MIN_JOINT_ARM_FRACTION} (d1 + d2))')
+        if values['gait_amplitude'] > limit:
+            return (f"gait_amplitude {values['gait_amplitude']} exceeds "
+                    f'phi_limit {limit}')
+        return None
+
+    # --- the reduced equations ----------------------------------------------
+
+    def _kinematics(self, phi, v, phi_dot):
+        """c, θ', body 2's rolling speed v2 and its coefficients (g_v, g_φ)."""
+        d1, d2 = self.d1, self.d2
+        sin, cos = np.sin(phi), np.cos(phi)
+        c = d1 * cos + d2
+        g_v = cos + d1 * sin**2 / c
+        g_phi = -d1 * d2 * sin / c
+        return c, (v * sin - d2 * phi_dot) / c, g_v * v + g_phi * phi_dot, g_v, g_phi
+
+    def _terms(self, phi, v, phi_dot):
+        """c, θ', the mass matrix entries, Γ and the drag forces at (φ, v, φ')."""
+        d1, d2, i1, i2 = self.d1, self.d2, self.inertia_body1, self.inertia_body2
+        sin, cos = np.sin(phi), np.cos(phi)
+        c, theta_dot, v2, g_v, g_phi = self._kinematics(phi, v, phi_dot)
+        coupling = i2 * d1 * cos - i1 * d2
+        m11 = self.mass * c**2 + (i1 + i2) * sin**2
+        m12 = coupling * sin
+        m22 = i1 * d2**2 + i2 * d1**2 * cos**2
+        gamma = ((d1 + d2 * cos) * v - d1 * d2 * sin * phi_dot) * phi_dot / c
+        drag_v = -self.wheel_damping * (v + g_v * v2)
+        drag_phi = -self.wheel_damping * g_phi * v2
+        return c, theta_dot, coupling, m11, m12, m22, gamma, drag_v, drag_phi
+
+    def rhs(self, x, u):
+        _, _, theta, phi, v, phi_dot = x
+        c, theta_dot, coupling, m11, m12, m22, gamma, drag_v, drag_phi = \
+            self._terms(phi, v, phi_dot)
+        sin = np.sin(phi)
+        b1 = -(self.inertia_body1 + self.inertia_body2) * sin * gamma + c**2 * drag_v
+        b2 = c**2 * (u[0] + drag_phi) - coupling * gamma
+        det = m11 * m22 - m12**2
+        v_dot = (m22 * b1 - m12 * b2) / det
+        phi_ddot = (m11 * b2 - m12 * b1) / det
+        return np.array([v * np.cos(theta), v * np.sin(theta), theta_dot, phi_dot,
+                         v_dot, phi_ddot])
+
+    # --- shape mode: the handlebar follows the gait ----------------------------
+
+    def gait(self, t):
+        """φ, φ', φ'' of the gait A sin(Ω t)."""
+        a, w = self.gait_amplitude, self.gait_frequency
+        return a * np.sin(w * t), a * w * np.cos(w * t), -a * w**2 * np.sin(w * t)
+
+    def shape_rhs(self, t, x):
+        """Body 1 driven by the prescribed handlebar motion: row 1 of the equations."""
+        theta, v = x[2], x[4]
+        phi, phi_dot, phi_ddot = self.gait(t)
+        c, theta_dot, _, m11, m12, _, gamma, drag_v, _ = self._terms(phi, v, phi_dot)
+        b1 = -(self.inertia_body1 + self.inertia_body2) * np.sin(phi) * gamma + c**2 * drag_v
+        v_dot = (b1 - m12 * phi_ddot) / m11
+        return np.array([v * np.cos(theta), v * np.sin(theta), theta_dot, phi_dot,
+                         v_dot, phi_ddot])
+
+    def gait_torque(self, t, x):
+        """The handlebar torque u the gait takes at time t: row 2 solved for u."""
+        phi, phi_dot, phi_ddot = self.gait(t)
+        v = x[4]
+        c, _, coupling, m11, m12, m22, gamma, drag_v, drag_phi = self._terms(phi, v, phi_dot)
+        v_dot = self.shape_rhs(t, x)[4]
+        return (m12 * v_dot + m22 * phi_ddot + coupling * gamma) / c**2 - drag_phi
+
+    # --- the Model hooks -----------------------------------------------------
+
+    def vector_field(self, mode):
+        if mode == 'shape':
+            return lambda t, x, u: self.shape_rhs(t, x)
+        return super().vector_field(mode)
+
+    def constrain(self, mode, t, x, command):
+        """Shape mode: impose the gait. Dynamic: the joint stop at ±phi_limit."""
+        if mode == 'shape':
+            state = np.array(x, dtype=float)
+            state[3], state[5], _ = self.gait(t)
+            return state
+        phi, v, phi_dot = x[3], x[4], x[5]
+        if abs(phi) <= self.phi_limit:
+            return x
+        state = np.array(x, dtype=float)
+        side = math.copysign(1.0, phi)
+        state[3] = side * self.phi_limit
+        if phi_dot * side > 0:  # still moving into the stop: plastic impact
+            _, _, _, m11, m12, _, _, _, _ = self._terms(state[3], v, phi_dot)
+            state[4] = v + m12 / m11 * phi_dot
+            state[5] = 0.0
+        return state
+
+    def applied_efforts(self, mode, t, x, command):
+        if mode == 'shape':
+            return (float(self.gait_torque(t, x)),)
+        return super().applied_efforts(mode, t, x, command)
+
+    def energy(self, x):
+        """½ m v² + ½ I1 θ'² + ½ I2 (θ' + φ')²."""
+        phi, v, phi_dot = x[3], x[4], x[5]
+        theta_dot = self._kinematics(phi, v, phi_dot)[1]
+        return 0.5 * (self.mass * v**2 + self.inertia_body1 * theta_dot**2
+                      + self.inertia_body2 * (theta_dot + phi_dot)**2)
+
+    def dissipation(self, x):
+        """Power lost to wheel drag, b (v² + v2²) (W)."""
+        v, v2 = x[4], self._kinematics(x[3], x[4], x[5])[2]
+        return self.wheel_damping * (v**2 + v2**2)
+
+    def outputs(self, x) -> Outputs:
+        px, py, theta, phi, v, phi_dot = x
+        theta_dot = self._kinematics(phi, v, phi_dot)[1]
+        return planar_outputs(px, py, theta, v, 0.0, theta_dot,
+                              joint_positions=(phi,), joint_velocities=(phi_dot,))
