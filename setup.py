@@ -3,7 +3,7 @@ from glob import glob
 from setuptools import find_packages, setup
 
 package_name = 'nh_sim'
-executables = ['disk_sim']
+executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim']
 
 setup(
     name=package_name,

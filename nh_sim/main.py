@@ -8,7 +8,7 @@ import rclpy
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import ExternalShutdownException
 
-from nh_sim.models import VerticalDisk
+from nh_sim.models import ChaplyginSleigh, RollerRacer, UnicycleRotor, VerticalDisk
 from nh_sim.nodes.parameters import ParameterError
 
 
@@ -43,7 +43,17 @@ def simulator(model_class, executable: str):
     return main
 
 
+SIMULATORS = {
+    'disk_sim': VerticalDisk,
+    'sleigh_sim': ChaplyginSleigh,
+    'roller_racer_sim': RollerRacer,
+    'unicycle_rotor_sim': UnicycleRotor,
+}
+
 disk_sim = simulator(VerticalDisk, 'disk_sim')
+sleigh_sim = simulator(ChaplyginSleigh, 'sleigh_sim')
+roller_racer_sim = simulator(RollerRacer, 'roller_racer_sim')
+unicycle_rotor_sim = simulator(UnicycleRotor, 'unicycle_rotor_sim')
 
 if __name__ == '__main__':
     sys.exit(disk_sim())

@@ -146,3 +146,15 @@ def run_to_exit(executable: str, *ros_args: str, timeout: float = 30.0):
         output, _ = process.communicate()
         raise AssertionError(f'{executable} did not exit within {timeout} s:\n{output}')
     return process.returncode, output
+
+
+def started(executable: str, namespace: str, **parameters):
+    """Start ``executable`` under ``namespace`` with ``-p name:=value`` parameters."""
+    args = ['-r', f'__ns:={namespace}']
+    for name, value in parameters.items():
+        args += ['-p', f'{name}:={value}']
+    return NodeProcess(executable, *args)
+
+
+def stamp_seconds(msg) -> float:
+    return msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec

@@ -3,6 +3,8 @@
 from nh_sim.models.base import Model, Outputs, PhysicalParameter
 from nh_sim.models.roller_racer import RollerRacer
 from nh_sim.models.sleigh import ChaplyginSleigh
+from nh_sim.models.unicycle_rotor import UnicycleRotor
 from nh_sim.models.vertical_disk import VerticalDisk
 
-__all__ = ['ChaplyginSleigh', 'Model', 'Outputs', 'PhysicalParameter', 'RollerRacer', 'VerticalDisk']
+__all__ = ['ChaplyginSleigh', 'Model', 'Outputs', 'PhysicalParameter', 'RollerRacer',
+           'UnicycleRotor', 'VerticalDisk']
