@@ -3,7 +3,8 @@ from glob import glob
 from setuptools import find_packages, setup
 
 package_name = 'nh_sim'
-executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim']
+executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim',
+               'planner']
 
 setup(
     name=package_name,

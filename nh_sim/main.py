@@ -55,5 +55,13 @@ sleigh_sim = simulator(ChaplyginSleigh, 'sleigh_sim')
 roller_racer_sim = simulator(RollerRacer, 'roller_racer_sim')
 unicycle_rotor_sim = simulator(UnicycleRotor, 'unicycle_rotor_sim')
 
+
+
+def planner(args=None) -> int:
+    """Run the Heisenberg steering planner node (planner)."""
+    from nh_sim.nodes.planner_node import PlannerNode
+    return run_node('planner', PlannerNode, args)
+
+
 if __name__ == '__main__':
     sys.exit(disk_sim())

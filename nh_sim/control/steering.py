@@ -192,3 +192,45 @@ def vehicle_velocities(u, x, y, heading):
     u1, u2 = u
     w = -x * math.sin(heading) + y * math.cos(heading)
     return u2 - w * u1, u1
+
+
+def unicycle_flow(pose, speed: float, turn_rate: float, duration: float):
+    """Exact pose after ``duration`` of constant (V, ω) in (1.8.9): an arc or a line."""
+    x, y, heading = pose
+    if abs(turn_rate * duration) < 1e-9:
+        mid = heading + 0.5 * turn_rate * duration
+        return np.array([x + speed * duration * math.cos(mid),
+                         y + speed * duration * math.sin(mid), heading + turn_rate * duration])
+    end = heading + turn_rate * duration
+    radius = speed / turn_rate
+    return np.array([x + radius * (math.sin(end) - math.sin(heading)),
+                     y - radius * (math.cos(end) - math.cos(heading)), end])
+
+
+def carry_forward(pose, pose_time: float, commands, now: float):
+    """The pose at ``now`` from one measured at ``pose_time`` and the commands sent since.
+
+    ``commands`` is a time-ordered sequence of (time sent, V, ω), each in force
+    until the next; the one in force at ``pose_time`` is the last sent before it.
+    """
+    pose = np.asarray(pose, dtype=float)
+    t = pose_time
+    in_force = (0.0, 0.0)
+    for sent, speed, turn_rate in commands:
+        if sent > t:
+            pose = unicycle_flow(pose, *in_force, min(sent, now) - t)
+            t = min(sent, now)
+        if sent >= now:
+            break
+        in_force = (speed, turn_rate)
+    if now > t:
+        pose = unicycle_flow(pose, *in_force, now - t)
+    return pose
+
+
+def average_controls(p: HeisenbergPlan, begin: float, end: float):
+    """The mean of u over [begin, end]: exact increments of x1 and x2 over the interval."""
+    if end <= begin:
+        return p.controls(begin)
+    a, b = p.states([begin, end])
+    return (b[:2] - a[:2]) / (end - begin)

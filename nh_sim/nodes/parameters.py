@@ -7,9 +7,9 @@ as :class:`Spec` values and calls :func:`declare`.
 from __future__ import annotations
 
 import dataclasses
-from typing import Any
+from typing import Any, Callable
 
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.exceptions import (InvalidParameterTypeException,
                               InvalidParameterValueException)
 from rclpy.node import Node
@@ -34,10 +34,14 @@ class Spec:
     high: float | None = None
     read_only: bool = False
     choices: tuple[str, ...] = ()
+    check: Callable[[Any], str | None] | None = None
 
     def descriptor(self) -> ParameterDescriptor:
         descriptor = ParameterDescriptor(description=self.description, read_only=self.read_only)
-        if self.low is not None:
+        if self.low is not None and isinstance(self.default, int):
+            descriptor.integer_range = [
+                IntegerRange(from_value=int(self.low), to_value=int(self.high), step=1)]
+        elif self.low is not None:
             descriptor.floating_point_range = [
                 FloatingPointRange(from_value=float(self.low), to_value=float(self.high))]
         if self.choices:
@@ -45,10 +49,10 @@ class Spec:
         return descriptor
 
     def problem(self, value: Any) -> str | None:
-        """Checks a descriptor cannot express: choices, array finiteness/size."""
+        """Checks a descriptor cannot express: choices, and ``check`` (array sizes...)."""
         if self.choices and value not in self.choices:
             return f'{value!r} is not one of {list(self.choices)}'
-        return None
+        return self.check(value) if self.check is not None else None
 
 
 def declare(node: Node, specs: list[Spec]) -> dict[str, Any]:
@@ -71,3 +75,14 @@ def declare(node: Node, specs: list[Spec]) -> dict[str, Any]:
             raise ParameterError(spec.name, reason)
         values[spec.name] = value
     return values
+
+
+def refusal(specs: list[Spec], parameters) -> str | None:
+    """Why a set-parameters request must be refused by the specs' own checks, or None."""
+    by_name = {spec.name: spec for spec in specs}
+    for parameter in parameters:
+        spec = by_name.get(parameter.name)
+        reason = spec.problem(parameter.value) if spec is not None else None
+        if reason is not None:
+            return f'{parameter.name}: {reason}'
+    return None

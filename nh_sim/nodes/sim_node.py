@@ -30,7 +30,7 @@ from nh_sim.integrators import INTEGRATORS
 from nh_sim.simulation import Simulation
 from nh_sim.models.base import Model
 from nh_sim.nodes import msgs
-from nh_sim.nodes.parameters import ParameterError, Spec, declare
+from nh_sim.nodes.parameters import ParameterError, Spec, declare, refusal
 
 QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 DIAGNOSTICS_PERIOD = 1.0  # s of wall time
@@ -155,14 +155,10 @@ class SimNode(Node):
         return None
 
     def _on_set_parameters(self, parameters) -> SetParametersResult:
-        values = {p.name: p.value for p in parameters}
-        for spec in common_specs(self._model_class):
-            if spec.name in values:
-                reason = spec.problem(values[spec.name])
-                if reason is not None:
-                    return SetParametersResult(successful=False,
-                                               reason=f'{spec.name}: {reason}')
-        problem = self._problem(values)
+        reason = refusal(common_specs(self._model_class), parameters)
+        if reason is not None:
+            return SetParametersResult(successful=False, reason=reason)
+        problem = self._problem({p.name: p.value for p in parameters})
         if problem is not None:
             return SetParametersResult(successful=False, reason=f'{problem[0]}: {problem[1]}')
         return SetParametersResult(successful=True)
