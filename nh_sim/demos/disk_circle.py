@@ -5,24 +5,22 @@ constant forward speed v and heading rate ω, and compares every odometry pose
 with the closed-form solution of the kinematic disk (1.4.6), a circle of
 radius v/ω:  φ = φ1 + ω (t − t1),  x = x1 + (v/ω)(sin φ − sin φ1),
 y = y1 − (v/ω)(cos φ − cos φ1), anchored at the first pose that reflects the
-command. Run it with ``./dev demo`` (which sets the network rule).
+command. Run it with ``./dev run python -m nh_sim.demos.disk_circle``.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
-import os
-import signal
-import subprocess
 import sys
 import time
-from pathlib import Path
 
 import rclpy
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rclpy.qos import QoSProfile
+
+from nh_sim.demos.processes import running
 
 
 def yaw_of(odom: Odometry) -> float:
@@ -53,8 +51,11 @@ def main(argv=None) -> int:
     parser.add_argument('--turn-rate', type=float, default=0.8, help='omega (rad/s)')
     parser.add_argument('--duration', type=float, default=8.0, help='wall seconds')
     args = parser.parse_args(argv)
-    sim = subprocess.Popen([str(Path(sys.executable).parent / 'disk_sim')],
-                           start_new_session=True, stdin=subprocess.DEVNULL)
+    with running('disk_sim'):
+        return drive_circle(args)
+
+
+def drive_circle(args) -> int:
     rclpy.init()
     node = rclpy.create_node('disk_circle_demo')
     samples = []
@@ -89,11 +90,6 @@ def main(argv=None) -> int:
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-        os.killpg(sim.pid, signal.SIGINT)
-        try:
-            sim.wait(10)
-        except subprocess.TimeoutExpired:
-            os.killpg(sim.pid, signal.SIGKILL)
 
 
 if __name__ == '__main__':
