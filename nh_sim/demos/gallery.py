@@ -1,0 +1,107 @@
+"""The README's figures, computed with the models (no ROS): ``./dev gallery``.
+
+doc/sleigh_phase_portrait.png   Fig. 1.7.2: (v, ω) curves are ellipse arcs; the
+                                positive v axis attracts
+doc/sleigh_trajectory.png       Fig. 1.7.3: the blade point's path
+doc/roller_racer_gait.png       the path under the gait φ = 0.5 sin 2t, with and
+                                without wheel drag
+doc/unicycle_fall.png           the tilt of the unicycle falling from near upright,
+                                and staying up when rolling fast enough
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from nh_sim.models import ChaplyginSleigh, RollerRacer, UnicycleRotor
+from nh_sim.simulation import Simulation
+
+
+def sleigh_figures(plt, out: Path) -> None:
+    sleigh = ChaplyginSleigh()
+    figure, axes = plt.subplots(figsize=(6, 5))
+    for v0, w0 in [(-1, 0.2), (-0.8, 1.5), (-0.3, 2.5), (0.2, -2.5), (-0.6, -2), (0.0, 3.0),
+                   (-1, -0.3)]:
+        _, states = Simulation(sleigh, 'dynamic', 2e-3, [0, 0, 0, v0, w0]).run(40.0, every=10)
+        axes.plot(states[:, 3], states[:, 4], color='C0')
+        axes.plot(states[0, 3], states[0, 4], 'o', color='C0', markersize=3)
+    axes.axhline(0, color='0.5', linewidth=0.8)
+    axes.set_xlabel('v (m/s)')
+    axes.set_ylabel('omega (rad/s)')
+    axes.set_title('Chaplygin sleigh phase portrait (Fig. 1.7.2)')
+    figure.tight_layout()
+    figure.savefig(out / 'sleigh_phase_portrait.png', dpi=100)
+    plt.close(figure)
+    figure, axes = plt.subplots(figsize=(6, 5))
+    _, states = Simulation(sleigh, 'dynamic', 2e-3, [0, 0, 0, -0.5, 1.5]).run(20.0, every=10)
+    axes.plot(states[:, 0], states[:, 1])
+    axes.set_aspect('equal')
+    axes.set_xlabel('x (m)')
+    axes.set_ylabel('y (m)')
+    axes.set_title('Chaplygin sleigh trajectory (Fig. 1.7.3), v0 = -0.5, omega0 = 1.5')
+    figure.tight_layout()
+    figure.savefig(out / 'sleigh_trajectory.png', dpi=100)
+    plt.close(figure)
+
+
+def roller_racer_figure(plt, out: Path) -> None:
+    figure, (path_axes, speed_axes) = plt.subplots(2, 1, figsize=(7, 6))
+    for damping in (0.0, 0.1):
+        racer = RollerRacer(wheel_damping=damping)
+        times, states = Simulation(racer, 'shape', 2e-3, np.zeros(6)).run(30.0, every=10)
+        label = f'wheel_damping = {damping} N s/m'
+        path_axes.plot(states[:, 0], states[:, 1], label=label)
+        speed_axes.plot(times, states[:, 4], label=label)
+    path_axes.set_xlabel('x (m)')
+    path_axes.set_ylabel('y (m)')
+    path_axes.set_title('Roller racer under the gait phi = 0.5 sin(2t), 30 s from rest')
+    path_axes.legend()
+    speed_axes.set_xlabel('t (s)')
+    speed_axes.set_ylabel('forward speed v (m/s)')
+    figure.tight_layout()
+    figure.savefig(out / 'roller_racer_gait.png', dpi=100)
+    plt.close(figure)
+
+
+def unicycle_figure(plt, out: Path) -> None:
+    unicycle = UnicycleRotor()
+    figure, axes = plt.subplots(figsize=(7, 4))
+    critical = unicycle.critical_wheel_rate
+    for factor in (0.0, 0.8, 1.5):
+        x0 = np.zeros(10)
+        x0[0], x0[8] = 0.05, factor * critical
+        times, states = Simulation(unicycle, 'dynamic', 1e-3, x0).run(6.0, every=10)
+        axes.plot(times, states[:, 0], label=f"wheel rate {factor} x critical")
+    axes.axhline(np.pi / 2, color='0.5', linestyle=':', label='on the ground')
+    axes.set_xlabel('t (s)')
+    axes.set_ylabel('tilt theta (rad)')
+    axes.set_title('Unicycle with rotor: tilt from 0.05 rad, no control')
+    axes.legend()
+    figure.tight_layout()
+    figure.savefig(out / 'unicycle_fall.png', dpi=100)
+    plt.close(figure)
+
+
+FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--out', default='doc')
+    args = parser.parse_args(argv)
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    out = Path(args.out)
+    out.mkdir(exist_ok=True)
+    for figure in FIGURES:
+        figure(plt, out)
+    print(f'figures written to {out}/')
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
