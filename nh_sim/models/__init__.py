@@ -1,10 +1,12 @@
 """Pure-numpy models of nonholonomic and mechanical systems, one file each."""
 
 from nh_sim.models.base import Model, Outputs, PhysicalParameter
+from nh_sim.models.cart_pendulum import CartPendulum
 from nh_sim.models.roller_racer import RollerRacer
+from nh_sim.models.satellite_rotor import SatelliteRotor
 from nh_sim.models.sleigh import ChaplyginSleigh
 from nh_sim.models.unicycle_rotor import UnicycleRotor
 from nh_sim.models.vertical_disk import VerticalDisk
 
-__all__ = ['ChaplyginSleigh', 'Model', 'Outputs', 'PhysicalParameter', 'RollerRacer',
-           'UnicycleRotor', 'VerticalDisk']
+__all__ = ['CartPendulum', 'ChaplyginSleigh', 'Model', 'Outputs', 'PhysicalParameter',
+           'RollerRacer', 'SatelliteRotor', 'UnicycleRotor', 'VerticalDisk']

@@ -36,19 +36,36 @@ import numpy as np
 
 @dataclasses.dataclass(frozen=True)
 class PhysicalParameter:
-    """A scalar physical parameter with an admissible closed range.
+    """A physical parameter, a number or a fixed-size tuple of numbers, each in a range.
 
     ``description`` states the symbol of the text and the SI unit.
     """
 
     name: str
-    default: float
+    default: float | tuple[float, ...]
     low: float
     high: float
     description: str
 
+    @property
+    def size(self) -> int | None:
+        """None for a number, the length for a tuple."""
+        return len(self.default) if isinstance(self.default, tuple) else None
+
     def problem(self, value: object) -> str | None:
         """Return why ``value`` is not admissible, or None if it is."""
+        if self.size is not None:
+            if isinstance(value, (str, bytes)) or not hasattr(value, '__len__') \
+                    or len(value) != self.size:
+                return f'{self.name} needs {self.size} numbers, got {value!r}'
+            for element in value:
+                reason = self._number_problem(element)
+                if reason is not None:
+                    return reason
+            return None
+        return self._number_problem(value)
+
+    def _number_problem(self, value: object) -> str | None:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             return f'{self.name} must be a number, got {value!r}'
         if not math.isfinite(value):
@@ -56,6 +73,10 @@ class PhysicalParameter:
         if not self.low <= value <= self.high:
             return f'{self.name} = {value} is outside [{self.low}, {self.high}]'
         return None
+
+    def convert(self, value):
+        """The value as stored on a model: a float or a tuple of floats."""
+        return float(value) if self.size is None else tuple(float(v) for v in value)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -110,8 +131,8 @@ class Model:
         reason = self.problem(merged)
         if reason is not None:
             raise ValueError(reason)
-        for key, value in merged.items():
-            object.__setattr__(self, key, float(value))
+        for parameter in self.parameters:
+            object.__setattr__(self, parameter.name, parameter.convert(merged[parameter.name]))
 
     def __setattr__(self, key, value):
         raise AttributeError(f'{type(self).__name__} is immutable; use with_parameters()')

@@ -70,6 +70,9 @@ def common_specs(model: type[Model]) -> list[Spec]:
         Spec('publish_clock', False, 'publish the simulation time on /clock', read_only=True),
     ]
     specs += [Spec(p.name, float(p.default), p.description, p.low, p.high)
+              if p.size is None else
+              Spec(p.name, [float(v) for v in p.default],
+                   f'{p.description}; each in [{p.low}, {p.high}]')
               for p in model.parameters]
     return specs
 

@@ -1,0 +1,220 @@
+"""Stabilisation by energy shaping (controlled Lagrangians) and LQR baselines.
+
+Cart–pendulum (model :class:`~nh_sim.models.CartPendulum`, (1.9.23)). The
+controlled Lagrangian of Bloch, Leonard & Marsden (2000) and Bloch, Chang,
+Leonard & Marsden (2001) is, with τ = κ β cos φ / γ, the horizontal/vertical
+split of the mechanical connection ds + (β cos φ/γ) dφ and the shaped potential,
+
+    L_c = L(s' + τ φ', φ') + ½ σ γ τ² φ'² + ½ (ρ − 1) γ (s' + (β cos φ/γ + τ) φ')²
+          + D cos φ − ½ ε (s + c1 sin φ)².
+
+Its kinetic metric is, in closed form,
+
+    M_c(φ) = [[ρ γ, ρ (1 + κ) β cos φ],
+              [ρ (1 + κ) β cos φ, α + (1 + κ)(ρ (1 + κ) − 1) β² cos² φ / γ]],
+
+det M_c = ρ (α γ − (1 + κ) β² cos² φ). The closed loop is the Euler–Lagrange
+system of L_c plus a force F_c; it is realisable by a force u on the cart
+(matching) iff its φ-equation is the open loop's: that holds for any ρ with
+σ = −1/κ and c1 = β (ρ (κ + 1) − 1)/(γ ρ) (checked symbolically in the tests),
+and for F_c along v = M_c M⁻¹ e_s ("the matched direction"). Here
+F_c = −δ (vᵀ q') v/ρ, so dE_c/dt = −(δ/ρ)(vᵀ q')²: for ρ < 0 and δ > 0 the
+closed-loop energy E_c = ½ q'ᵀ M_c q' − D cos φ + ½ ε (s + c1 sin φ)² rises to its
+maximum at the upright, which is a maximum for ρ < 0, ε < 0, κ > αγ/β² − 1. The
+feedback is u = e_sᵀ (M q''_c − f) with q''_c the closed-loop accelerations.
+With ρ = 1, ε = δ = 0 this is the kinetic-shaping law
+
+    u = κ β sin φ (α φ'² + D cos φ) / (α − (1 + κ) β² cos² φ / γ),
+
+stabilising φ (the cart drifts) for κ > αγ/β² − 1 on
+|φ| < arccos √(αγ / ((1 + κ) β²)), where det M_c ≠ 0.
+
+Satellite with rotor (model :class:`~nh_sim.models.SatelliteRotor`,
+Bloch, Krishnaprasad, Marsden & Alvarez 1992): u = k a3 Π1 Π2, a3 = 1/λ2 − 1/λ1,
+makes l3 − k Π3 conserved; with l3 = k Π3 the closed loop is the rigid body
+Π' = Π × ∇H_c with H_c = ½ (Π1²/λ1 + Π2²/λ2 + (1 − k) Π3²/I3). The
+energy–Casimir function H_c − |Π|²/(2 λ2) = ½ (Π1² (1/λ1 − 1/λ2) +
+Π3² ((1 − k)/I3 − 1/λ2)) is conserved and has a strict maximum on the
+momentum sphere at the middle-axis spin Π = (0, Π2, 0) iff k > 1 − I3/λ2:
+that spin is then stable. The ``full`` law adds a rotor damping
+−δ (l3 − k Π3) that drives the rotor momentum back to the stabilising manifold.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+from scipy.linalg import solve_continuous_are
+
+from nh_sim.models import CartPendulum, SatelliteRotor
+
+LAWS = ('kinetic', 'full', 'lqr', 'off')
+
+
+@dataclasses.dataclass(frozen=True)
+class CartPendulumShaping:
+    """The controlled-Lagrangian feedback for the cart–pendulum."""
+
+    model: CartPendulum
+    kappa: float
+    rho: float = 1.0
+    epsilon: float = 0.0
+    damping: float = 0.0
+
+    def __post_init__(self):
+        alpha, beta, gamma, _ = self.model.constants
+        if not self.kappa > alpha * gamma / beta**2 - 1:
+            raise ValueError(f'kappa = {self.kappa} must exceed alpha gamma / beta^2 - 1 = '
+                             f'{alpha * gamma / beta**2 - 1:.6g} (M/m) to stabilise')
+        if self.rho == 0:
+            raise ValueError('rho must be non-zero')
+
+    @property
+    def sigma(self) -> float:
+        """The matching condition σ = −1/κ."""
+        return -1.0 / self.kappa
+
+    @property
+    def c1(self) -> float:
+        """The potential-shaping matching constant c1 = β (ρ (κ + 1) − 1)/(γ ρ)."""
+        _, beta, gamma, _ = self.model.constants
+        return beta * (self.rho * (self.kappa + 1) - 1) / (gamma * self.rho)
+
+    @property
+    def max_angle(self) -> float:
+        """|φ| below which M_c is regular: arccos √(αγ / ((1 + κ) β²))."""
+        alpha, beta, gamma, _ = self.model.constants
+        return math.acos(math.sqrt(alpha * gamma / ((1 + self.kappa) * beta**2)))
+
+    def problem(self, x) -> str | None:
+        if not abs(x[1]) < self.max_angle:
+            return (f'|phi| = {abs(x[1]):.4f} rad is outside the domain of the law, '
+                    f'|phi| < {self.max_angle:.4f} rad')
+        return None
+
+    def closed_loop_metric(self, phi):
+        """M_c(φ) and ∂M_c/∂φ."""
+        alpha, beta, gamma, _ = self.model.constants
+        k, rho = self.kappa, self.rho
+        cos, sin = math.cos(phi), math.sin(phi)
+        shape = (1 + k) * (rho * (1 + k) - 1) * beta**2 / gamma
+        metric = np.array([[rho * gamma, rho * (1 + k) * beta * cos],
+                           [rho * (1 + k) * beta * cos, alpha + shape * cos**2]])
+        slope = np.array([[0.0, -rho * (1 + k) * beta * sin],
+                          [-rho * (1 + k) * beta * sin, -2 * shape * cos * sin]])
+        return metric, slope
+
+    def closed_loop_energy(self, x) -> float:
+        s, phi, s_dot, phi_dot = x
+        q_dot = np.array([s_dot, phi_dot])
+        metric, _ = self.closed_loop_metric(phi)
+        d = self.model.constants[3]
+        return (0.5 * q_dot @ metric @ q_dot - d * math.cos(phi)
+                + 0.5 * self.epsilon * (s + self.c1 * math.sin(phi))**2)
+
+    def matched_direction(self, phi):
+        """v = M_c M⁻¹ e_s: the direction a realisable closed-loop force must have."""
+        alpha, beta, gamma, _ = self.model.constants
+        metric, _ = self.closed_loop_metric(phi)
+        open_metric = np.array([[gamma, beta * math.cos(phi)], [beta * math.cos(phi), alpha]])
+        return metric @ np.linalg.solve(open_metric, [1.0, 0.0])
+
+    def closed_loop_accelerations(self, x):
+        s, phi, s_dot, phi_dot = x
+        q_dot = np.array([s_dot, phi_dot])
+        metric, slope = self.closed_loop_metric(phi)
+        d = self.model.constants[3]
+        shaped = self.epsilon * (s + self.c1 * math.sin(phi))
+        grad_potential = np.array([shaped, d * math.sin(phi) + shaped * self.c1 * math.cos(phi)])
+        v = self.matched_direction(phi)
+        force = -self.damping * (v @ q_dot) * v / self.rho
+        rest = (-phi_dot * slope @ q_dot + np.array([0.0, 0.5 * q_dot @ slope @ q_dot])
+                - grad_potential + force)
+        return np.linalg.solve(metric, rest)
+
+    def __call__(self, x) -> float:
+        """The force on the cart, u = e_sᵀ (M q''_c − f)."""
+        _, phi, _, phi_dot = x
+        _, beta, gamma, _ = self.model.constants
+        s_ddot, phi_ddot = self.closed_loop_accelerations(x)
+        return gamma * s_ddot + beta * math.cos(phi) * phi_ddot \
+            - beta * math.sin(phi) * phi_dot**2
+
+
+def kinetic_shaping_force(model: CartPendulum, kappa: float, x) -> float:
+    """The closed-form kinetic-shaping law (BLM 2000), for reference and tests."""
+    alpha, beta, gamma, d = model.constants
+    _, phi, _, phi_dot = x
+    return (kappa * beta * math.sin(phi) * (alpha * phi_dot**2 + d * math.cos(phi))
+            / (alpha - (1 + kappa) * beta**2 * math.cos(phi)**2 / gamma))
+
+
+@dataclasses.dataclass(frozen=True)
+class SatelliteShaping:
+    """u = k a3 Π1 Π2 (− δ (l3 − k Π3) for the full law)."""
+
+    model: SatelliteRotor
+    gain: float
+    damping: float = 0.0
+
+    @property
+    def a3(self) -> float:
+        l1, l2, _ = self.model.lambdas
+        return 1.0 / l2 - 1.0 / l1
+
+    @property
+    def min_gain(self) -> float:
+        """k must exceed 1 − I3/λ2 for the middle-axis spin to be stable."""
+        return 1.0 - self.model.inertia_3 / self.model.lambdas[1]
+
+    def energy_casimir(self, x) -> float:
+        """H_c − |Π|²/(2λ2) on l3 = k Π3 (conserved by the law without damping)."""
+        l1, l2, _ = self.model.lambdas
+        pi1, pi2, pi3, _ = self.model.momenta(x)
+        return 0.5 * (pi1**2 / l1 + pi2**2 / l2 + (1 - self.gain) * pi3**2
+                      / self.model.inertia_3) - (pi1**2 + pi2**2 + pi3**2) / (2 * l2)
+
+    def problem(self, x) -> str | None:
+        return None
+
+    def __call__(self, x) -> float:
+        pi1, pi2, pi3, l3 = self.model.momenta(x)
+        return self.gain * self.a3 * pi1 * pi2 - self.damping * (l3 - self.gain * pi3)
+
+
+@dataclasses.dataclass(frozen=True)
+class LinearQuadratic:
+    """u = −K (x − x_eq) from the continuous-time Riccati equation at an equilibrium."""
+
+    gain: np.ndarray
+    equilibrium: np.ndarray
+    indices: tuple[int, ...]
+
+    @classmethod
+    def design(cls, field, equilibrium, indices, state_weight, effort_weight=1.0):
+        """Linearise ``field(x, u)`` (rows and columns ``indices``) and solve the ARE."""
+        equilibrium = np.asarray(equilibrium, dtype=float)
+        eps = 1e-6
+        basis = np.eye(len(equilibrium))[list(indices)]
+        a = np.column_stack([(field(equilibrium + eps * e, [0.0])
+                              - field(equilibrium - eps * e, [0.0]))[list(indices)] / (2 * eps)
+                             for e in basis])
+        b = ((field(equilibrium, [eps]) - field(equilibrium, [-eps]))[list(indices)]
+             / (2 * eps)).reshape(-1, 1)
+        q = np.diag(state_weight)
+        r = np.array([[effort_weight]])
+        p = solve_continuous_are(a, b, q, r)
+        return cls(np.linalg.solve(r, b.T @ p).ravel(), equilibrium, tuple(indices))
+
+    def problem(self, x) -> str | None:
+        return None
+
+    def __call__(self, x) -> float:
+        deviation = (np.asarray(x) - self.equilibrium)[list(self.indices)]
+        return float(-self.gain @ deviation)
+
+
+def saturate(u: float, limit: float) -> float:
+    return max(-limit, min(limit, u))
