@@ -8,7 +8,8 @@ import rclpy
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import ExternalShutdownException
 
-from nh_sim.models import ChaplyginSleigh, RollerRacer, UnicycleRotor, VerticalDisk
+from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, SatelliteRotor,
+                           UnicycleRotor, VerticalDisk)
 from nh_sim.nodes.parameters import ParameterError
 
 
@@ -48,12 +49,16 @@ SIMULATORS = {
     'sleigh_sim': ChaplyginSleigh,
     'roller_racer_sim': RollerRacer,
     'unicycle_rotor_sim': UnicycleRotor,
+    'cart_pendulum_sim': CartPendulum,
+    'satellite_sim': SatelliteRotor,
 }
 
 disk_sim = simulator(VerticalDisk, 'disk_sim')
 sleigh_sim = simulator(ChaplyginSleigh, 'sleigh_sim')
 roller_racer_sim = simulator(RollerRacer, 'roller_racer_sim')
 unicycle_rotor_sim = simulator(UnicycleRotor, 'unicycle_rotor_sim')
+cart_pendulum_sim = simulator(CartPendulum, 'cart_pendulum_sim')
+satellite_sim = simulator(SatelliteRotor, 'satellite_sim')
 
 
 
@@ -61,6 +66,12 @@ def planner(args=None) -> int:
     """Run the Heisenberg steering planner node (planner)."""
     from nh_sim.nodes.planner_node import PlannerNode
     return run_node('planner', PlannerNode, args)
+
+
+def stabiliser(args=None) -> int:
+    """Run the energy-shaping stabiliser node (stabiliser)."""
+    from nh_sim.nodes.stabiliser_node import StabiliserNode
+    return run_node('stabiliser', StabiliserNode, args)
 
 
 if __name__ == '__main__':

@@ -32,3 +32,18 @@ def test_every_simulator_is_a_console_script():
     from importlib.metadata import entry_points
     scripts = {e.name for e in entry_points(group='console_scripts') if e.value.startswith('nh_sim')}
     assert set(SIMULATORS) <= scripts
+
+
+@pytest.mark.parametrize('executable', ['planner', 'stabiliser'])
+def test_controller_configs_name_declared_parameters(executable):
+    from nh_sim.models import CartPendulum
+    from nh_sim.nodes import planner_node, stabiliser_node
+    specs = {'planner': planner_node.SPECS, 'stabiliser': stabiliser_node.SPECS}[executable]
+    document = yaml.safe_load((CONFIG / f'{executable}.yaml').read_text())
+    values = document[executable]['ros__parameters']
+    known = {s.name: s for s in specs} | {p.name: None for p in CartPendulum.parameters}
+    assert set(values) - {'use_sim_time'} <= set(known)
+    for name, value in values.items():
+        spec = known.get(name)
+        if spec is not None:
+            assert type(value) is type(spec.default) and spec.problem(value) is None, name

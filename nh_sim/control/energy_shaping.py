@@ -32,7 +32,8 @@ stabilising φ (the cart drifts) for κ > αγ/β² − 1 on
 Satellite with rotor (model :class:`~nh_sim.models.SatelliteRotor`,
 Bloch, Krishnaprasad, Marsden & Alvarez 1992): u = k a3 Π1 Π2, a3 = 1/λ2 − 1/λ1,
 makes l3 − k Π3 conserved; with l3 = k Π3 the closed loop is the rigid body
-Π' = Π × ∇H_c with H_c = ½ (Π1²/λ1 + Π2²/λ2 + (1 − k) Π3²/I3). The
+Π' = Π × ∇H_c with H_c = ½ (Π1²/λ1 + Π2²/λ2 + (1 − k) Π3²/I3) (for
+l3 = k Π3 + c: − c Π3/I3 more). The
 energy–Casimir function H_c − |Π|²/(2 λ2) = ½ (Π1² (1/λ1 − 1/λ2) +
 Π3² ((1 − k)/I3 − 1/λ2)) is conserved and has a strict maximum on the
 momentum sphere at the middle-axis spin Π = (0, Π2, 0) iff k > 1 − I3/λ2:
@@ -170,11 +171,14 @@ class SatelliteShaping:
         return 1.0 - self.model.inertia_3 / self.model.lambdas[1]
 
     def energy_casimir(self, x) -> float:
-        """H_c − |Π|²/(2λ2) on l3 = k Π3 (conserved by the law without damping)."""
+        """H_c − |Π|²/(2λ2), H_c = ½(Π1²/λ1 + Π2²/λ2 + (1 − k)Π3²/I3) − c Π3/I3 with the
+        conserved c = l3 − k Π3 (∂H_c/∂Π = Ω); conserved by the law without damping."""
         l1, l2, _ = self.model.lambdas
-        pi1, pi2, pi3, _ = self.model.momenta(x)
-        return 0.5 * (pi1**2 / l1 + pi2**2 / l2 + (1 - self.gain) * pi3**2
-                      / self.model.inertia_3) - (pi1**2 + pi2**2 + pi3**2) / (2 * l2)
+        pi1, pi2, pi3, l3 = self.model.momenta(x)
+        i3 = self.model.inertia_3
+        offset = l3 - self.gain * pi3
+        return (0.5 * (pi1**2 / l1 + pi2**2 / l2 + (1 - self.gain) * pi3**2 / i3)
+                - offset * pi3 / i3 - (pi1**2 + pi2**2 + pi3**2) / (2 * l2))
 
     def problem(self, x) -> str | None:
         return None

@@ -13,6 +13,9 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.exceptions import (InvalidParameterTypeException,
                               InvalidParameterValueException)
 from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+YAML_BOOL_WORDS = {False: 'off', True: 'on'}
 
 
 class ParameterError(ValueError):
@@ -46,12 +49,16 @@ class Spec:
                 FloatingPointRange(from_value=float(self.low), to_value=float(self.high))]
         if self.choices:
             descriptor.additional_constraints = 'one of: ' + ', '.join(self.choices)
+            # YAML 1.1 reads a bare off/on as a bool: accept it and store the word
+            descriptor.dynamic_typing = bool(set(self.choices) & set(YAML_BOOL_WORDS.values()))
         return descriptor
 
     def problem(self, value: Any) -> str | None:
         """Checks a descriptor cannot express: choices, and ``check`` (array sizes...)."""
         if self.choices and value not in self.choices:
-            return f'{value!r} is not one of {list(self.choices)}'
+            hint = " (YAML reads a bare off as false: write 'off')" \
+                if isinstance(value, bool) else ''
+            return f'{value!r} is not one of {list(self.choices)}{hint}'
         return self.check(value) if self.check is not None else None
 
 
@@ -70,6 +77,9 @@ def declare(node: Node, specs: list[Spec]) -> dict[str, Any]:
         except InvalidParameterValueException as error:
             admissible = f'admissible [{spec.low}, {spec.high}]; ' if spec.low is not None else ''
             raise ParameterError(spec.name, admissible + str(error)) from None
+        if isinstance(value, bool) and YAML_BOOL_WORDS[value] in spec.choices:
+            value = YAML_BOOL_WORDS[value]
+            node.set_parameters([Parameter(spec.name, value=value)])
         reason = spec.problem(value)
         if reason is not None:
             raise ParameterError(spec.name, reason)

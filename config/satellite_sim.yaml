@@ -1,0 +1,14 @@
+# Rigid body with a rotor (Bloch §1.9, (1.9.24)-(1.9.25)). Load with:
+#   satellite_sim --ros-args --params-file config/satellite_sim.yaml
+satellite_sim:
+  ros__parameters:
+    mode: dynamic              # effort_cmd [torque on the rotor (N m)]
+    dt: 0.001
+    publish_rate: 50.0
+    real_time_factor: 1.0
+    cmd_vel_timeout: 0.5
+    # state_names: [q_w, q_x, q_y, q_z, omega_1, omega_2, omega_3, rotor_angle, rotor_rate]
+    # spin about the middle axis (1 rad/s), perturbed by 0.01 rad/s
+    initial_state: [1.0, 0.0, 0.0, 0.0, 0.01, 1.0, 0.01, 0.0, 0.0]
+    inertia: [3.0, 2.0, 1.0]   # I1 > I2 > I3 (kg m^2)
+    rotor_inertia: [0.1, 0.2]  # J1 = J2, J3 (kg m^2)

@@ -1,0 +1,164 @@
+"""Controlled Lagrangians (cart–pendulum), the satellite rotor law, and LQR baselines."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from lagrange_dalembert import LagrangeDalembert
+from nh_sim.control.energy_shaping import (CartPendulumShaping, LinearQuadratic,
+                                           SatelliteShaping, kinetic_shaping_force)
+from nh_sim.integrators import rk4_step
+from nh_sim.models import CartPendulum, SatelliteRotor
+
+CART = CartPendulum()
+
+
+def controlled_lagrangian_solver(sigma_of_kappa):
+    """Euler–Lagrange accelerations of L_c, derived from its definition with sympy."""
+    al, be, ga, d, ka, rho, eps, c1 = sp.symbols('alpha beta gamma D kappa rho epsilon c1')
+    q = sp.symbols('s phi')
+    qd = sp.symbols('sd phid')
+    s, ph = q
+    sd, phd = qd
+
+    def kinetic(vs, vphi):
+        return (al * vphi**2 + 2 * be * sp.cos(ph) * vs * vphi + ga * vs**2) / 2
+    tau = ka * be * sp.cos(ph) / ga
+    vertical = sd + (be * sp.cos(ph) / ga + tau) * phd
+    lagrangian = (kinetic(sd + tau * phd, phd) + sigma_of_kappa(ka) * ga * tau**2 * phd**2 / 2
+                  + (rho - 1) * ga * vertical**2 / 2 + d * sp.cos(ph)
+                  - eps / 2 * (s + c1 * sp.sin(ph))**2)
+    return LagrangeDalembert(lagrangian, q, qd, (), None,
+                             symbols=(al, be, ga, d, ka, rho, eps, c1))
+
+
+def open_loop_phi_residual(x, accelerations):
+    """β cos φ s'' + α φ'' + D sin φ: zero iff the φ-equation of the open loop holds."""
+    alpha, beta, _, d = CART.constants
+    return beta * math.cos(x[1]) * accelerations[0] + alpha * accelerations[1] \
+        + d * math.sin(x[1])
+
+
+@pytest.mark.parametrize('rho, epsilon', [(1.0, 0.0), (-0.2, -0.5), (0.5, 2.0)])
+def test_matching_sigma_minus_one_over_kappa_and_c1(rho, epsilon):
+    solve = controlled_lagrangian_solver(lambda k: -1 / k)
+    wrong = controlled_lagrangian_solver(lambda k: -2 / k)
+    rng = np.random.default_rng(6)
+    for _ in range(10):
+        kappa = rng.uniform(11, 40)
+        law = CartPendulumShaping(CART, kappa, rho, epsilon)
+        x = rng.normal(size=4) * [1, 0.4, 1, 1]
+        values = [*CART.constants, kappa, rho, epsilon, law.c1]
+        closed, _ = solve(values, x[:2], x[2:])
+        assert open_loop_phi_residual(x, closed) == pytest.approx(0, abs=1e-10)
+        # the feedback realises exactly these accelerations on the real system
+        assert CART.rhs(x, [law(x)])[2:] == pytest.approx(closed, rel=1e-9, abs=1e-10)
+        assert law.closed_loop_accelerations(x) == pytest.approx(closed, rel=1e-9, abs=1e-10)
+        mismatched, _ = wrong(values, x[:2], x[2:])
+        assert abs(open_loop_phi_residual(x, mismatched)) > 1e-6
+
+
+def test_general_law_is_the_closed_form_kinetic_shaping_law():
+    law = CartPendulumShaping(CART, 20.0)
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        x = rng.normal(size=4) * [1, 0.5, 1, 1]
+        assert law(x) == pytest.approx(kinetic_shaping_force(CART, 20.0, x), rel=1e-10)
+
+
+def closed_loop(law, x0, duration, dt=1e-3):
+    """RK4 of the real system with the feedback evaluated inside every stage."""
+    x, states = np.array(x0, dtype=float), []
+    for _ in range(int(round(duration / dt))):
+        x = rk4_step(lambda t, y, u: CART.rhs(y, [law(y)]), 0.0, x, None, dt)
+        states.append(x)
+    return np.array(states)
+
+
+def test_kinetic_shaping_conserves_the_closed_loop_energy_and_holds_the_pendulum():
+    law = CartPendulumShaping(CART, 20.0)
+    states = closed_loop(law, [0, 0.5, 0, 0], 10.0)
+    energies = np.array([law.closed_loop_energy(x) for x in states[::100]])
+    assert np.ptp(energies) < 1e-9
+    assert np.max(np.abs(states[:, 1])) < law.max_angle  # stable: stays in the domain
+    assert abs(states[-1, 2]) > 0.01 or abs(states[-1, 0]) > 0.01  # the cart drifts
+
+
+def test_full_law_is_asymptotically_stable_and_raises_the_closed_loop_energy():
+    law = CartPendulumShaping(CART, 20.0, rho=-0.2, epsilon=-0.5, damping=2.0)
+    states = closed_loop(law, [0.5, 0.3, 0, 0], 30.0, dt=2e-3)
+    energies = np.array([law.closed_loop_energy(x) for x in states[::50]])
+    assert np.all(np.diff(energies) >= -1e-9)  # dE_c/dt = -(δ/ρ)(vᵀq')² ≥ 0
+    assert np.max(np.abs(states[-1])) < 1e-3
+
+
+def test_stability_bounds_of_the_cart_pendulum_law():
+    alpha, beta, gamma, _ = CART.constants
+    bound = alpha * gamma / beta**2 - 1
+    assert bound == pytest.approx(CART.cart_mass / CART.pendulum_mass)
+    with pytest.raises(ValueError, match='kappa'):
+        CartPendulumShaping(CART, 0.9 * bound)
+    law = CartPendulumShaping(CART, 20.0)
+    assert math.cos(law.max_angle) == pytest.approx(math.sqrt(alpha * gamma / (21 * beta**2)))
+    assert law.problem([0, law.max_angle * 1.01, 0, 0]) is not None
+    assert np.linalg.det(law.closed_loop_metric(law.max_angle)[0]) == pytest.approx(0, abs=1e-12)
+
+
+SATELLITE = SatelliteRotor()
+SPIN = np.array([1, 0, 0, 0, 0.01, 1.0, 0.01, 0, 0.0])  # middle-axis spin, perturbed
+
+
+def satellite_run(law, duration=60.0, dt=2e-3):
+    x, states = SPIN.copy(), []
+    for _ in range(int(round(duration / dt))):
+        x = rk4_step(lambda t, y, u: SATELLITE.rhs(y, [law(y) if law else 0.0]),
+                     0.0, x, None, dt)
+        x[:4] /= np.linalg.norm(x[:4])
+        states.append(x)
+    return np.array(states[::50])
+
+
+def axis_angles(states):
+    pis = np.array([SATELLITE.momenta(x)[:3] for x in states])
+    return np.degrees(np.arccos(np.abs(pis[:, 1]) / np.linalg.norm(pis, axis=1)))
+
+
+def test_satellite_law_conserves_l3_minus_k_pi3_and_the_energy_casimir():
+    law = SatelliteShaping(SATELLITE, 0.8)
+    states = satellite_run(law, 20.0)
+    momenta = np.array([SATELLITE.momenta(x) for x in states])
+    assert np.ptp(momenta[:, 3] - 0.8 * momenta[:, 2]) < 1e-10
+    assert np.ptp([law.energy_casimir(x) for x in states]) < 1e-10
+
+
+@pytest.mark.parametrize('factor', [1.2, 0.8])
+def test_energy_casimir_is_a_maximum_iff_k_exceeds_the_bound(factor):
+    """Second variation of H_c − |Π|²/(2λ2) in (Π1, Π3) at Π = (0, Π2, 0)."""
+    law = SatelliteShaping(SATELLITE, factor * SatelliteShaping(SATELLITE, 0).min_gain)
+    l1, l2, _ = SATELLITE.lambdas
+    hessian = np.diag([1 / l1 - 1 / l2, (1 - law.gain) / SATELLITE.inertia_3 - 1 / l2])
+    assert np.all(np.linalg.eigvalsh(hessian) < 0) == (factor > 1)
+
+
+def test_middle_axis_spin_stabilised_above_the_bound_and_not_below():
+    bound = SatelliteShaping(SATELLITE, 0).min_gain
+    assert bound == pytest.approx(1 - SATELLITE.inertia_3 / SATELLITE.lambdas[1])
+    assert np.max(axis_angles(satellite_run(SatelliteShaping(SATELLITE, bound + 0.1)))) < 5
+    assert np.max(axis_angles(satellite_run(SatelliteShaping(SATELLITE, 0.5 * bound)))) > 45
+    assert np.max(axis_angles(satellite_run(None))) > 45
+
+
+def test_lqr_baselines_are_stable_linearly():
+    for field, equilibrium, indices, weights in (
+            (CART.rhs, np.zeros(4), (0, 1, 2, 3), [1, 10, 1, 1]),
+            (SATELLITE.rhs, np.array([1, 0, 0, 0, 0, 1.0, 0, 0, 0]), (4, 6, 8), [1, 1, 0.01])):
+        lqr = LinearQuadratic.design(field, equilibrium, indices, weights)
+        eps = 1e-6
+        basis = np.eye(len(equilibrium))[list(indices)]
+        closed = np.column_stack([
+            (field(equilibrium + eps * e, [lqr(equilibrium + eps * e)])
+             - field(equilibrium - eps * e, [lqr(equilibrium - eps * e)]))[list(indices)]
+            / (2 * eps) for e in basis])
+        assert np.max(np.linalg.eigvals(closed).real) < -1e-3
