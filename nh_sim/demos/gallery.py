@@ -7,6 +7,9 @@ doc/roller_racer_gait.png       the path under the gait φ = 0.5 sin 2t, with an
                                 without wheel drag
 doc/unicycle_fall.png           the tilt of the unicycle falling from near upright,
                                 and staying up when rolling fast enough
+doc/cart_pendulum_laws.png      pendulum angle and cart position under each stabiliser
+                                law from phi0 = 0.5 rad (sampled at 100 Hz, as the node)
+doc/satellite_spin.png          middle-axis spin with and without the rotor law
 """
 
 from __future__ import annotations
@@ -16,7 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from nh_sim.models import ChaplyginSleigh, RollerRacer, UnicycleRotor
+from nh_sim.control.closed_loop import run_closed_loop
+from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, SatelliteRotor,
+                           UnicycleRotor)
+from nh_sim.nodes.stabiliser_node import SPECS as STABILISER_SPECS, make_law
 from nh_sim.simulation import Simulation
 
 
@@ -85,7 +91,51 @@ def unicycle_figure(plt, out: Path) -> None:
     plt.close(figure)
 
 
-FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure]
+def stabiliser_defaults(system: str, law: str) -> dict:
+    return {spec.name: spec.default for spec in STABILISER_SPECS} | {'system': system,
+                                                                      'law': law}
+
+
+def cart_pendulum_figure(plt, out: Path) -> None:
+    model = CartPendulum()
+    figure, (angle_axes, cart_axes) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for law_name in ('kinetic', 'full', 'lqr', 'off'):
+        law = make_law(model, stabiliser_defaults('cart_pendulum', law_name))
+        times, states, _ = run_closed_loop(model, law, [0.0, 0.5, 0.0, 0.0], 20.0,
+                                           max_effort=50.0)
+        angle_axes.plot(times, np.clip(states[:, 1], -1.0, 1.0), label=law_name)
+        cart_axes.plot(times, np.clip(states[:, 0], -2.0, 2.0), label=law_name)
+    angle_axes.set_ylabel('phi (rad, clipped at 1)')
+    angle_axes.set_title('Cart-pendulum from phi0 = 0.5 rad: stabiliser laws')
+    angle_axes.legend()
+    cart_axes.set_ylabel('s (m, clipped at 2)')
+    cart_axes.set_xlabel('t (s)')
+    figure.tight_layout()
+    figure.savefig(out / 'cart_pendulum_laws.png', dpi=100)
+    plt.close(figure)
+
+
+def satellite_figure(plt, out: Path) -> None:
+    model = SatelliteRotor()
+    figure, axes = plt.subplots(figsize=(7, 4))
+    for law_name in ('kinetic', 'off'):
+        law = make_law(model, stabiliser_defaults('satellite', law_name))
+        times, states, _ = run_closed_loop(model, law, [1, 0, 0, 0, 0.01, 1.0, 0.01, 0, 0],
+                                           60.0, every=50)
+        momenta = np.array([model.momenta(x)[:3] for x in states])
+        angle = np.degrees(np.arccos(np.abs(momenta[:, 1]) / np.linalg.norm(momenta, axis=1)))
+        axes.plot(times, angle, label=f'law {law_name}')
+    axes.set_xlabel('t (s)')
+    axes.set_ylabel('angle of Pi from the middle axis (deg)')
+    axes.set_title('Satellite spinning about its middle axis, 0.01 rad/s perturbation')
+    axes.legend()
+    figure.tight_layout()
+    figure.savefig(out / 'satellite_spin.png', dpi=100)
+    plt.close(figure)
+
+
+FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure, cart_pendulum_figure,
+           satellite_figure]
 
 
 def main(argv=None) -> int:
