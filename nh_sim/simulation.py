@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from nh_sim.discrete_mechanics import DiscreteLagrangeDalembert, LagrangianForm
 from nh_sim.integrators import INTEGRATORS
 from nh_sim.models.base import Model
 
@@ -22,7 +23,11 @@ class Simulation:
                              f'modes: {list(model.modes)}')
         self.mode = mode
         self.dt = float(dt)
-        self._step = INTEGRATORS[integrator]
+        self.integrator = integrator
+        if integrator == 'dla' and not (isinstance(model, LagrangianForm) and mode == 'dynamic'):
+            raise ValueError(f'the dla integrator needs the dynamic mode of a model with a '
+                             f'Lagrangian form; {type(model).__name__} in {mode} mode has none')
+        self._step = INTEGRATORS.get(integrator)
         self.steps = 0
         self.model = model
         self.command = np.zeros(len(model.command_names(mode)))
@@ -37,6 +42,10 @@ class Simulation:
         """Swap in a model with new parameters; the state is kept."""
         self._model = model
         self._field = model.vector_field(self.mode)
+        if self.integrator == 'dla':
+            self._dla = DiscreteLagrangeDalembert(model, self.dt)
+            if hasattr(self, 'state'):
+                self._momentum_state = self._dla.start(self.state)
 
     @property
     def time(self) -> float:
@@ -57,6 +66,8 @@ class Simulation:
         self._reset_step = self.steps
         self.state = self._model.constrain(self.mode, 0.0, state, self.command)
         self.fault = self._model.fault(self.state)
+        if self.integrator == 'dla':
+            self._momentum_state = self._dla.start(self.state)
 
     def step(self) -> None:
         """Advance one step of ``dt``; a fault freezes the state, time goes on."""
@@ -64,7 +75,11 @@ class Simulation:
         self.steps += 1
         if self.fault is not None:
             return
-        new = self._step(self._field, t, self.state, self.command, self.dt)
+        if self.integrator == 'dla':
+            q, p = self._momentum_state = self._dla.step(*self._momentum_state, self.command)
+            new = self._model.state_from(q, self._dla.velocity(q, p))
+        else:
+            new = self._step(self._field, t, self.state, self.command, self.dt)
         if not np.all(np.isfinite(new)):
             self.fault = f'non-finite state at t={self.time:.6f} s; integration stopped'
             return

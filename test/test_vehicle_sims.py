@@ -121,3 +121,9 @@ def test_unicycle_rolls_upright_then_falls_after_reset(sims, probe):
     frozen = probe.wait_messages(f'{UNI_NS}/joint_states', 3)
     assert frozen[0].position == frozen[-1].position and abs(frozen[-1].position[2]) > 1.5
     assert sims['unicycle'].running() and 'fell over' in sims['unicycle'].output()
+
+
+def test_dla_integrator_is_refused_where_the_model_has_no_lagrangian_form():
+    from rosutil import run_to_exit
+    code, output = run_to_exit('unicycle_rotor_sim', '-p', 'integrator:=dla')
+    assert code == 2 and "invalid parameter 'integrator'" in output

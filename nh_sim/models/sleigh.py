@@ -24,10 +24,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
 
 
-class ChaplyginSleigh(Model):
+class ChaplyginSleigh(Model, LagrangianForm):
     """Chaplygin sleigh; state [x, y, theta, v, omega] of the blade point A."""
 
     name = 'sleigh'
@@ -86,3 +87,33 @@ class ChaplyginSleigh(Model):
     def outputs(self, x) -> Outputs:
         px, py, theta, v, omega = x
         return planar_outputs(px, py, theta, v, 0.0, omega)
+
+    # --- LagrangianForm: q = (x, y, θ), (1.7.4)–(1.7.5) -----------------------------
+
+    def configuration(self, x):
+        px, py, theta, v, omega = x
+        return np.array([px, py, theta]), np.array([v * np.cos(theta), v * np.sin(theta), omega])
+
+    def state_from(self, q, q_dot):
+        theta = q[2]
+        return np.array([q[0], q[1], theta, q_dot[0] * np.cos(theta) + q_dot[1] * np.sin(theta),
+                         q_dot[2]])
+
+    def mass_matrix(self, q):
+        m, ma = self.mass, self.mass * self.blade_offset
+        sin, cos = np.sin(q[2]), np.cos(q[2])
+        return np.array([[m, 0.0, -ma * sin], [0.0, m, ma * cos],
+                         [-ma * sin, ma * cos, self.inertia_about_blade]])
+
+    def velocity_force(self, q, q_dot):
+        """½ q'ᵀ ∂M/∂θ q' = −m a θ' (x' cos θ + y' sin θ) in the θ slot."""
+        theta = q[2]
+        along = q_dot[0] * np.cos(theta) + q_dot[1] * np.sin(theta)
+        return np.array([0.0, 0.0, -self.mass * self.blade_offset * q_dot[2] * along])
+
+    def constraint_matrix(self, q):
+        return np.array([[-np.sin(q[2]), np.cos(q[2]), 0.0]])
+
+    def generalised_forces(self, q, u):
+        force, torque = u
+        return np.array([force * np.cos(q[2]), force * np.sin(q[2]), torque])

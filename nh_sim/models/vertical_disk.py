@@ -19,13 +19,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
 
 _MASS = 1.0
 _RADIUS = 0.1
 
 
-class VerticalDisk(Model):
+class VerticalDisk(Model, LagrangianForm):
     """Vertical rolling disk; defaults are a uniform disk of 1 kg and 0.1 m radius."""
 
     name = 'disk'
@@ -82,3 +83,28 @@ class VerticalDisk(Model):
         return planar_outputs(px, py, phi, self.radius * theta_dot, 0.0, phi_dot,
                               joint_positions=(phi, theta),
                               joint_velocities=(phi_dot, theta_dot))
+
+    # --- LagrangianForm: q = (x, y, φ, θ), (1.4.1)–(1.4.3) -------------------------
+
+    def configuration(self, x):
+        px, py, phi, theta, phi_dot, theta_dot = x
+        rolling = self.radius * theta_dot
+        return (np.array([px, py, phi, theta]),
+                np.array([rolling * np.cos(phi), rolling * np.sin(phi), phi_dot, theta_dot]))
+
+    def state_from(self, q, q_dot):
+        return np.array([q[0], q[1], q[2], q[3], q_dot[2], q_dot[3]])
+
+    def mass_matrix(self, q):
+        return np.diag([self.mass, self.mass, self.inertia_diameter, self.inertia_axle])
+
+    def velocity_force(self, q, q_dot):
+        return np.zeros(4)
+
+    def constraint_matrix(self, q):
+        phi = q[2]
+        return np.array([[1.0, 0.0, 0.0, -self.radius * np.cos(phi)],
+                         [0.0, 1.0, 0.0, -self.radius * np.sin(phi)]])
+
+    def generalised_forces(self, q, u):
+        return np.array([0.0, 0.0, u[0], u[1]])

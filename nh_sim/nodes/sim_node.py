@@ -45,8 +45,9 @@ def common_specs(model: type[Model]) -> list[Spec]:
         Spec('mode', model.modes[0], 'kinematic: cmd_vel sets the velocities; dynamic: '
              'effort_cmd sets the efforts', read_only=True, choices=model.modes),
         Spec('dt', 0.001, 'integration step (s)', 1e-6, 0.1, read_only=True),
-        Spec('integrator', 'rk4', 'fixed-step integrator', read_only=True,
-             choices=tuple(INTEGRATORS)),
+        Spec('integrator', 'rk4', 'fixed-step integrator: rk4, or dla (discrete '
+             'Lagrange-d\'Alembert, dynamic mode of the disk and the sleigh)', read_only=True,
+             choices=tuple(INTEGRATORS) + ('dla',)),
         Spec('publish_rate', 50.0, 'odom/joint_states rate in simulation time (Hz)',
              0.1, 10000.0, read_only=True),
         Spec('real_time_factor', 1.0, 'simulation time per wall time; 0 runs as fast '
@@ -94,8 +95,11 @@ class SimNode(Node):
         self._child_frame_id = values['base_frame_id']
         self._sim = None
         self._apply(values)
-        self._sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
-                               values['integrator'])
+        try:
+            self._sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
+                                   values['integrator'])
+        except ValueError as error:
+            raise ParameterError('integrator', str(error)) from None
         self._rejected = Counter()
         self._dropped_steps = 0
         self._accepted = Counter()
