@@ -152,7 +152,8 @@ def started(executable: str, namespace: str, **parameters):
     """Start ``executable`` under ``namespace`` with ``-p name:=value`` parameters."""
     args = ['-r', f'__ns:={namespace}']
     for name, value in parameters.items():
-        args += ['-p', f'{name}:={value}']
+        text = str(value).lower() if isinstance(value, bool) else str(value)
+        args += ['-p', f'{name}:={text}']
     return NodeProcess(executable, *args)
 
 

@@ -2,7 +2,10 @@
 
 Each test starts its own simulator(s) and stabiliser(s) and stops them. The
 simulators are reset once the stabiliser is publishing, so the motion starts
-from the initial state with the feedback already in the loop.
+from the initial state with the feedback already in the loop. A stabiliser that
+acts runs on the simulator's clock (publish_clock / use_sim_time, as the README
+prescribes), so a loaded machine slows both alike; only one simulator at a time
+publishes /clock.
 """
 
 import math
@@ -36,8 +39,10 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
     cases = {'/test_cart_full': 'full', '/test_cart_off': 'off'}
     joints = {}
     for namespace, law in cases.items():
+        on_clock = law != 'off'
         start_pair(processes, probe, namespace, 'cart_pendulum_sim', law,
-                   dict(initial_state=[0.0, 0.5, 0.0, 0.0], publish_rate=100.0), {})
+                   dict(initial_state=[0.0, 0.5, 0.0, 0.0], publish_rate=100.0,
+                        publish_clock=on_clock), dict(use_sim_time=on_clock))
         joints[namespace] = probe.listen(JointState, f'{namespace}/joint_states')
     for namespace in cases:
         probe.call(Empty, f'{namespace}/cart_pendulum_sim/reset', Empty.Request())
@@ -78,9 +83,9 @@ def middle_axis_deviation(odom):
 def test_satellite_middle_axis_spin(processes, probe, law, stays):
     namespace = f'/test_satellite_{law}'
     start_pair(processes, probe, namespace, 'satellite_sim', law,
-               dict(real_time_factor=4.0,
+               dict(real_time_factor=4.0, publish_clock=True,
                     initial_state=[1.0, 0.0, 0.0, 0.0, 0.01, 1.0, 0.01, 0.0, 0.0]),
-               dict(system='satellite'))
+               dict(system='satellite', use_sim_time=True))
     odom = probe.listen(Odometry, f'{namespace}/odom')
     probe.call(Empty, f'{namespace}/satellite_sim/reset', Empty.Request())
     start = stamp_seconds(probe.wait_messages(f'{namespace}/odom', 1)[0])
