@@ -4,7 +4,7 @@ from setuptools import find_packages, setup
 
 package_name = 'nh_sim'
 executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim',
-               'cart_pendulum_sim', 'satellite_sim', 'planner', 'stabiliser']
+               'cart_pendulum_sim', 'satellite_sim', 'fleet_sim', 'planner', 'stabiliser']
 
 setup(
     name=package_name,

@@ -68,6 +68,12 @@ def planner(args=None) -> int:
     return run_node('planner', PlannerNode, args)
 
 
+def fleet_sim(args=None) -> int:
+    """Run N vehicles of one model in one node (fleet_sim)."""
+    from nh_sim.nodes.fleet_node import FleetNode
+    return run_node('fleet_sim', FleetNode, args)
+
+
 def stabiliser(args=None) -> int:
     """Run the energy-shaping stabiliser node (stabiliser)."""
     from nh_sim.nodes.stabiliser_node import StabiliserNode

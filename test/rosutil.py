@@ -113,11 +113,14 @@ class NodeProcess:
             [str(BIN / executable), '--ros-args', *ros_args],
             stdout=self.log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
             start_new_session=True, cwd=REPO)
+        self._final_output = None
 
     def running(self) -> bool:
         return self.process.poll() is None
 
     def output(self) -> str:
+        if self._final_output is not None:
+            return self._final_output
         return Path(self.log.name).read_text(errors='replace')
 
     def stop(self, timeout: float = 10.0) -> int:
@@ -130,6 +133,7 @@ class NodeProcess:
                 os.killpg(self.process.pid, signal.SIGKILL)
                 self.process.wait(timeout)
         self.log.close()
+        self._final_output = self.output()
         os.unlink(self.log.name)
         return self.process.returncode
 

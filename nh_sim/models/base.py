@@ -120,6 +120,7 @@ class Model:
     joint_names: ClassVar[tuple[str, ...]] = ()
     twist_fields: ClassVar[tuple[str, ...]] = ()
     modes: ClassVar[tuple[str, ...]] = ('dynamic',)
+    batchable: ClassVar[bool] = False  # rhs/kinematic/constrain accept (n, N) state batches
 
     def __init__(self, **values: float) -> None:
         known = {p.name for p in self.parameters}

@@ -32,6 +32,7 @@ class ChaplyginSleigh(Model, LagrangianForm):
     """Chaplygin sleigh; state [x, y, theta, v, omega] of the blade point A."""
 
     name = 'sleigh'
+    batchable = True
     parameters = (
         PhysicalParameter('mass', 1.0, 1e-6, 1e6, 'm: mass of the sleigh (kg)'),
         PhysicalParameter('inertia', 0.1, 1e-9, 1e9,
@@ -72,7 +73,9 @@ class ChaplyginSleigh(Model, LagrangianForm):
         """Unicycle kinematics of the blade point: x' = v cos θ, y' = v sin θ, θ' = ω."""
         theta = x[2]
         speed, turn_rate = v
-        return np.array([speed * np.cos(theta), speed * np.sin(theta), turn_rate, 0.0, 0.0])
+        still = 0.0 * speed  # batch-safe zeros
+        return np.array([speed * np.cos(theta), speed * np.sin(theta), turn_rate + still,
+                         still, still])
 
     def kinematic_state(self, x, v):
         state = np.array(x, dtype=float)

@@ -30,6 +30,7 @@ class VerticalDisk(Model, LagrangianForm):
     """Vertical rolling disk; defaults are a uniform disk of 1 kg and 0.1 m radius."""
 
     name = 'disk'
+    batchable = True
     parameters = (
         PhysicalParameter('mass', _MASS, 1e-6, 1e6, 'm: mass of the disk (kg)'),
         PhysicalParameter('radius', _RADIUS, 1e-6, 1e3, 'R: radius of the disk (m)'),
@@ -59,11 +60,14 @@ class VerticalDisk(Model, LagrangianForm):
         ])
 
     def kinematic(self, x, v):
-        """(1.4.6) with u1 = θ' = v/R and u2 = φ' = ω; the velocities stay constant."""
+        """(1.4.6) with u1 = θ' = v/R and u2 = φ' = ω; the velocities stay constant.
+
+        Works on a batch too: x of shape (6, N), v of shape (2, N)."""
         phi = x[2]
         speed, turn_rate = v
-        return np.array([speed * np.cos(phi), speed * np.sin(phi), turn_rate,
-                         speed / self.radius, 0.0, 0.0])
+        still = 0.0 * speed
+        return np.array([speed * np.cos(phi), speed * np.sin(phi), turn_rate + still,
+                         speed / self.radius, still, still])
 
     def kinematic_state(self, x, v):
         speed, turn_rate = v

@@ -78,11 +78,82 @@ def common_specs(model: type[Model]) -> list[Spec]:
     return specs
 
 
+class VehicleTopics:
+    """The topics of one vehicle under ``prefix`` ('' or 'robot1/'): its command
+    subscription, odom and joint_states publishers, the held command and its age.
+    ``on_change(command)`` hands every new (or expired) command to the simulation."""
+
+    def __init__(self, node: Node, prefix: str, model_class: type[Model], mode: str,
+                 stamped: bool, on_change) -> None:
+        self.prefix = prefix
+        self._on_change = on_change
+        self._node = node
+        self._model_class = model_class
+        self.command = np.zeros(len(model_class().command_names(mode)))
+        self.command_time = 0.0
+        self.timed_out = True
+        self.rejected = Counter()
+        self.accepted = 0
+        self.odom_pub = node.create_publisher(Odometry, prefix + 'odom', QOS)
+        self.joint_pub = (node.create_publisher(JointState, prefix + 'joint_states', QOS)
+                          if model_class.joint_names else None)
+        if mode == 'dynamic':
+            node.create_subscription(Float64MultiArray, prefix + 'effort_cmd', self._on_effort,
+                                     QOS)
+        elif mode == 'kinematic' and stamped:
+            node.create_subscription(TwistStamped, prefix + 'cmd_vel',
+                                     lambda msg: self._on_twist(msg.twist), QOS)
+        elif mode == 'kinematic':
+            node.create_subscription(Twist, prefix + 'cmd_vel', self._on_twist, QOS)
+
+    def _accept(self, topic: str, command, reason: str | None) -> None:
+        if reason is not None:
+            self.rejected[topic] += 1
+            self._node.get_logger().warning(f'rejected {self.prefix}{topic}: {reason}',
+                                            throttle_duration_sec=1.0)
+            return
+        self.accepted += 1
+        self._set(command)
+        self.command_time = self._node.sim_time
+        self.timed_out = False
+
+    def _set(self, command) -> None:
+        self.command = command
+        self._on_change(command)
+
+    def _on_twist(self, twist: Twist) -> None:
+        self._accept('cmd_vel', *msgs.twist_to_input(twist, self._model_class.twist_fields))
+
+    def _on_effort(self, msg: Float64MultiArray) -> None:
+        self._accept('effort_cmd', *msgs.efforts_to_input(msg.data, self._model_class.input_names))
+
+    def expire(self, now: float, timeout: float) -> bool:
+        """Drop a command older than ``timeout`` (zero command); True when it just did."""
+        if timeout > 0 and not self.timed_out and now - self.command_time > timeout:
+            self.timed_out = True
+            self._set(np.zeros_like(self.command))
+            return True
+        return False
+
+    def clear(self) -> None:
+        self._set(np.zeros_like(self.command))
+        self.timed_out = True
+
+    def publish(self, outputs, efforts, stamp, frames, covariances) -> None:
+        self.odom_pub.publish(msgs.odometry(outputs, stamp, *frames, *covariances))
+        if self.joint_pub is not None:
+            self.joint_pub.publish(msgs.joint_state(outputs, efforts,
+                                                    self._model_class.joint_names, stamp))
+
+
 class SimNode(Node):
     """Simulates one model at a fixed step and serves it on topics."""
 
     def __init__(self, model_class: type[Model], node_name: str, **node_kwargs) -> None:
         super().__init__(node_name, **node_kwargs)
+        self._setup(model_class)
+
+    def _setup(self, model_class: type[Model]) -> None:
         self._model_class = model_class
         values = declare(self, common_specs(model_class))
         problem = self._problem(values)
@@ -95,31 +166,16 @@ class SimNode(Node):
         self._child_frame_id = values['base_frame_id']
         self._sim = None
         self._apply(values)
-        try:
-            self._sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
-                                   values['integrator'])
-        except ValueError as error:
-            raise ParameterError('integrator', str(error)) from None
-        self._rejected = Counter()
+        self._sim = self._build_simulation(values)
         self._dropped_steps = 0
-        self._accepted = Counter()
-        self._command_time = 0.0
-        self._timed_out = True
         self._reported_fault = None
-
-        self._odom_pub = self.create_publisher(Odometry, 'odom', QOS)
-        self._joint_pub = (self.create_publisher(JointState, 'joint_states', QOS)
-                           if model_class.joint_names else None)
+        self._vehicles = [VehicleTopics(self, prefix, model_class, self._mode,
+                                        values['enable_stamped_cmd_vel'],
+                                        lambda command, i=i: self._set_command(i, command))
+                          for i, prefix in enumerate(self._prefixes)]
         self._clock_pub = (self.create_publisher(Clock, '/clock', QOS)
                            if values['publish_clock'] else None)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
-        if self._mode == 'dynamic':
-            self.create_subscription(Float64MultiArray, 'effort_cmd', self._on_effort, QOS)
-        elif self._mode == 'kinematic' and values['enable_stamped_cmd_vel']:
-            self.create_subscription(TwistStamped, 'cmd_vel',
-                                     lambda msg: self._on_twist(msg.twist), QOS)
-        elif self._mode == 'kinematic':
-            self.create_subscription(Twist, 'cmd_vel', self._on_twist, QOS)
         self.create_service(Empty, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(
@@ -174,7 +230,7 @@ class SimNode(Node):
         """Take the run-time parameters into use (after they were validated)."""
         self._model = self._model_class(
             **{p.name: values[p.name] for p in self._model_class.parameters})
-        if self._sim is not None:
+        if getattr(self, '_sim', None) is not None:
             self._sim.model = self._model
         self._initial_state = list(values['initial_state'])
         self._timeout = values['cmd_vel_timeout']
@@ -186,6 +242,19 @@ class SimNode(Node):
             self._restart_timer()
 
     # --- simulation ---------------------------------------------------------------
+
+    _prefixes = ('',)
+
+    def _build_simulation(self, values):
+        try:
+            return Simulation(self._model, self._mode, self._dt, self._initial_state,
+                              values['integrator'])
+        except ValueError as error:
+            raise ParameterError('integrator', str(error)) from None
+
+    @property
+    def sim_time(self) -> float:
+        return self._sim.time
 
     def _restart_timer(self) -> None:
         if self._timer is not None:
@@ -210,62 +279,51 @@ class SimNode(Node):
         else:
             target = sim.steps + self._steps_per_publish
         while sim.steps < target and self.context.ok():
-            self._check_timeout()
-            sim.step()
+            self._step()
             if sim.steps % self._steps_per_publish == 0:
+                self._check_timeouts()
                 self._publish()
-        if sim.fault is not None and sim.fault != self._reported_fault:
-            self._reported_fault = sim.fault
-            self.get_logger().error(f'{sim.fault} (call ~/reset)')
+        fault = self._fault()
+        if fault is not None and fault != self._reported_fault:
+            self._reported_fault = fault
+            self.get_logger().error(f'{fault} (call ~/reset)')
 
-    def _check_timeout(self) -> None:
+    def _check_timeouts(self) -> None:
+        for vehicle in self._vehicles:
+            if vehicle.expire(self.sim_time, self._timeout):
+                self.get_logger().info(f'{vehicle.prefix}command timed out: '
+                                       + ('stopping' if self._mode == 'kinematic'
+                                          else 'zeroing efforts'))
+
+    def _set_command(self, index: int, command) -> None:
+        self._sim.command = command
+
+    def _step(self) -> None:
+        self._sim.step()
+
+    def _fault(self) -> str | None:
+        return self._sim.fault
+
+    def _vehicle_outputs(self):
+        """(vehicle, outputs, efforts) of every vehicle now."""
         sim = self._sim
-        if (self._timeout > 0 and not self._timed_out
-                and sim.time - self._command_time > self._timeout):
-            self._timed_out = True
-            sim.command = np.zeros_like(sim.command)
-            self.get_logger().info('command timed out: '
-                                   + ('stopping' if self._mode == 'kinematic'
-                                      else 'zeroing efforts'))
+        yield self._vehicles[0], self._model.outputs(sim.state), sim.applied_efforts()
 
     def _publish(self) -> None:
-        sim = self._sim
-        stamp = msgs.time_msg(sim.time)
-        outputs = self._model.outputs(sim.state)
-        self._odom_pub.publish(msgs.odometry(outputs, stamp, self._frame_id,
-                                             self._child_frame_id, self._pose_covariance,
-                                             self._twist_covariance))
-        if self._joint_pub is not None:
-            efforts = sim.applied_efforts()
-            self._joint_pub.publish(msgs.joint_state(outputs, efforts,
-                                                     self._model.joint_names, stamp))
+        stamp = msgs.time_msg(self.sim_time)
+        frames = (self._frame_id, self._child_frame_id)
+        covariances = (self._pose_covariance, self._twist_covariance)
+        for vehicle, outputs, efforts in self._vehicle_outputs():
+            vehicle.publish(outputs, efforts, stamp, frames, covariances)
         if self._clock_pub is not None:
             self._clock_pub.publish(Clock(clock=stamp))
 
-    # --- commands and services ----------------------------------------------------------
-
-    def _accept(self, topic: str, command, reason: str | None) -> None:
-        if reason is not None:
-            self._rejected[topic] += 1
-            self.get_logger().warning(f'rejected {topic}: {reason}', throttle_duration_sec=1.0)
-            return
-        self._accepted[topic] += 1
-        self._sim.command = command
-        self._command_time = self._sim.time
-        self._timed_out = False
-
-    def _on_twist(self, twist: Twist) -> None:
-        command, reason = msgs.twist_to_input(twist, self._model.twist_fields)
-        self._accept('cmd_vel', command, reason)
-
-    def _on_effort(self, msg: Float64MultiArray) -> None:
-        command, reason = msgs.efforts_to_input(msg.data, self._model.input_names)
-        self._accept('effort_cmd', command, reason)
+    # --- services and diagnostics ------------------------------------------------
 
     def _on_reset(self, request, response):
-        self._sim.command = np.zeros_like(self._sim.command)
+        for vehicle in self._vehicles:
+            vehicle.clear()
         self._sim.reset(self._initial_state)
-        self._timed_out = True
         self._reported_fault = None
         self.get_logger().info(f'reset to {self._initial_state}')
         self._publish()
@@ -274,28 +332,32 @@ class SimNode(Node):
     def _publish_diagnostics(self) -> None:
         wall_start, sim_start = self._diagnostics_window
         now = time.monotonic()
-        sim = self._sim
-        achieved = (sim.time - sim_start) / max(now - wall_start, 1e-9)
-        self._diagnostics_window = (now, sim.time)
+        sim_time = self.sim_time
+        achieved = (sim_time - sim_start) / max(now - wall_start, 1e-9)
+        self._diagnostics_window = (now, sim_time)
         status = DiagnosticStatus(name=f'{self.get_fully_qualified_name()}: simulator',
                                   hardware_id=self._model_class.name)
-        if sim.fault is not None:
-            status.level, status.message = DiagnosticStatus.ERROR, sim.fault
+        fault = self._fault()
+        if fault is not None:
+            status.level, status.message = DiagnosticStatus.ERROR, fault
         else:
             status.level, status.message = DiagnosticStatus.OK, 'running'
+        vehicles = self._vehicles
         values = {
             'mode': self._mode,
-            'sim_time': f'{sim.time:.6f}',
+            'sim_time': f'{sim_time:.6f}',
             'real_time_factor': f'{achieved:.3f}',
             'real_time_factor_target': f'{self._real_time_factor:g}',
-            'energy': f'{self._model.energy(sim.state):.9g}',
-            'rejected_cmd_vel': str(self._rejected['cmd_vel']),
-            'rejected_effort_cmd': str(self._rejected['effort_cmd']),
-            'accepted_commands': str(sum(self._accepted.values())),
+            'rejected_cmd_vel': str(sum(v.rejected['cmd_vel'] for v in vehicles)),
+            'rejected_effort_cmd': str(sum(v.rejected['effort_cmd'] for v in vehicles)),
+            'accepted_commands': str(sum(v.accepted for v in vehicles)),
             'dropped_steps': str(self._dropped_steps),
-            'command_timed_out': str(self._timed_out),
-        }
+            'command_timed_out': str(all(v.timed_out for v in vehicles)),
+        } | self._extra_diagnostics()
         status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         array = DiagnosticArray(status=[status])
-        array.header.stamp = msgs.time_msg(sim.time)
+        array.header.stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(array)
+
+    def _extra_diagnostics(self) -> dict:
+        return {'energy': f'{self._model.energy(self._sim.state):.9g}'}

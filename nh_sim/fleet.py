@@ -1,0 +1,76 @@
+"""Many vehicles of one model stepped as one batched array, without ROS.
+
+States are held as an (n, N) array (a column per vehicle), commands as (m, N);
+one RK4 step advances the whole fleet, since the vector fields of batchable
+models (``Model.batchable``) work column-wise. A vehicle whose state turns
+non-finite is frozen and reported; the others go on.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from nh_sim.integrators import INTEGRATORS
+from nh_sim.models.base import Model
+
+
+class FleetSimulation:
+    """N copies of ``model`` in ``mode`` stepped together by ``dt``."""
+
+    def __init__(self, model: Model, mode: str, dt: float, initial_states) -> None:
+        if not model.batchable:
+            raise ValueError(f'{type(model).__name__} cannot be stepped as a batch')
+        if mode not in model.modes:
+            raise ValueError(f'{type(model).__name__} has no mode {mode!r}')
+        self.mode = mode
+        self.dt = float(dt)
+        self.model = model
+        self._step = INTEGRATORS['rk4']
+        initial = np.atleast_2d(np.asarray(initial_states, dtype=float))
+        self.count = initial.shape[0]
+        self.steps = 0
+        self.commands = np.zeros((len(model.command_names(mode)), self.count))
+        self.states = np.zeros((len(model.state_names), self.count))
+        self.faults = [None] * self.count
+        for i, state in enumerate(initial):
+            self.reset(i, state)
+
+    @property
+    def model(self) -> Model:
+        return self._model
+
+    @model.setter
+    def model(self, model: Model) -> None:
+        self._model = model
+        self._field = model.vector_field(self.mode)
+
+    @property
+    def time(self) -> float:
+        return self.steps * self.dt
+
+    def state(self, i: int) -> np.ndarray:
+        return self.states[:, i]
+
+    def reset(self, i: int, state) -> None:
+        state = np.asarray(state, dtype=float)
+        reason = self._model.state_problem(state)
+        if reason is not None:
+            raise ValueError(reason)
+        self.states[:, i] = self._model.constrain(self.mode, 0.0, state, self.commands[:, i])
+        self.faults[i] = None
+
+    def step(self) -> None:
+        """One RK4 step of every vehicle (faulted ones stay frozen)."""
+        new = self._step(self._field, 0.0, self.states, self.commands, self.dt)
+        new = self._model.constrain(self.mode, 0.0, new, self.commands)
+        finite = np.all(np.isfinite(new), axis=0)
+        for i in np.flatnonzero(~finite):
+            if self.faults[i] is None:
+                self.faults[i] = f'non-finite state at t={self.time:.6f} s; vehicle frozen'
+        frozen = ~finite | np.array([f is not None for f in self.faults])
+        self.states = np.where(frozen, self.states, new)
+        self.steps += 1
+
+    def applied_efforts(self, i: int) -> tuple[float, ...]:
+        return self._model.applied_efforts(self.mode, self.time, self.states[:, i],
+                                           self.commands[:, i])

@@ -1,0 +1,97 @@
+"""fleet_sim: N vehicles of one model in one process, stepped as one batched array.
+
+Parameters ``model`` (``disk`` | ``sleigh``) and ``vehicles`` (namespaces,
+e.g. [robot1, robot2]) are read first; every vehicle then has its topics under
+its namespace exactly as ``disk_sim -r __ns:=/robotK`` would (``robotK/odom``,
+``robotK/joint_states``, ``robotK/cmd_vel`` or ``robotK/effort_cmd``), its own
+``robotK.initial_state`` (default: ``initial_state``) and a ``robotK/reset``
+service; ``~/reset`` resets them all. All the common parameters of the
+simulators apply to the whole fleet. Several fleet_sim processes on several
+hosts in one ROS domain make a larger fleet: DDS does the distribution.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from rclpy.node import Node
+from std_srvs.srv import Empty
+
+from nh_sim.fleet import FleetSimulation
+from nh_sim.models import ChaplyginSleigh, VerticalDisk
+from nh_sim.nodes.parameters import ParameterError, Spec, declare
+from nh_sim.nodes.sim_node import SimNode
+
+FLEET_MODELS = {model.name: model for model in (VerticalDisk, ChaplyginSleigh)}
+
+
+class FleetNode(SimNode):
+    """A :class:`SimNode` whose simulation is a :class:`FleetSimulation`."""
+
+    def __init__(self, node_name: str = 'fleet_sim', **node_kwargs) -> None:
+        Node.__init__(self, node_name, **node_kwargs)
+        first = declare(self, [
+            Spec('model', 'disk', 'the model of every vehicle', read_only=True,
+                 choices=tuple(FLEET_MODELS)),
+            Spec('vehicles', ['robot1'], 'the namespaces of the vehicles', read_only=True),
+        ])
+        names = [name.strip('/') for name in first['vehicles']]
+        if not names or '' in names or len(set(names)) != len(names):
+            raise ParameterError('vehicles', f'needs distinct non-empty names, got {names}')
+        self._names = names
+        self._prefixes = tuple(f'{name}/' for name in names)
+        self._setup(FLEET_MODELS[first['model']])
+        for i, name in enumerate(names):
+            self.create_service(Empty, f'{name}/reset',
+                                lambda request, response, i=i: self._reset_one(i, response))
+
+    def _initial_state_of(self, name: str):
+        parameter = f'{name}.initial_state'
+        if not self.has_parameter(parameter):
+            values = declare(self, [Spec(parameter, list(self._initial_state),
+                                         f'initial state of {name} (state_names order)')])
+            state = values[parameter]
+        else:
+            state = self.get_parameter(parameter).value
+        reason = self._model.state_problem(np.asarray(state, dtype=float))
+        if reason is not None:
+            raise ParameterError(parameter, reason)
+        return state
+
+    def _build_simulation(self, values):
+        if values['integrator'] != 'rk4':
+            raise ParameterError('integrator', 'fleet_sim steps with rk4 only')
+        return FleetSimulation(self._model, self._mode, self._dt,
+                               [self._initial_state_of(name) for name in self._names])
+
+    @property
+    def sim_time(self) -> float:
+        return self._sim.time
+
+    def _set_command(self, index: int, command) -> None:
+        self._sim.commands[:, index] = command
+
+    def _fault(self):
+        faults = [f'{name}: {fault}' for name, fault in zip(self._names, self._sim.faults)
+                  if fault is not None]
+        return '; '.join(faults) if faults else None
+
+    def _vehicle_outputs(self):
+        sim = self._sim
+        for i, vehicle in enumerate(self._vehicles):
+            yield vehicle, self._model.outputs(sim.state(i)), sim.applied_efforts(i)
+
+    def _reset_one(self, index: int, response):
+        self._vehicles[index].clear()
+        self._sim.reset(index, self._initial_state_of(self._names[index]))
+        self._reported_fault = None
+        return response
+
+    def _on_reset(self, request, response):
+        for i in range(len(self._names)):
+            self._reset_one(i, response)
+        self.get_logger().info(f'reset {len(self._names)} vehicles')
+        self._publish()
+        return response
+
+    def _extra_diagnostics(self) -> dict:
+        return {'vehicles': str(len(self._names))}

@@ -1,0 +1,74 @@
+"""fleet_sim: each vehicle's topics as a single disk_sim under its namespace would have them."""
+
+import math
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from std_srvs.srv import Empty
+
+from nh_sim.fleet import FleetSimulation
+from nh_sim.models import ChaplyginSleigh, VerticalDisk
+from nh_sim.simulation import Simulation
+from rosutil import diagnostics_of, started
+
+NS = '/test_fleet'
+
+
+@pytest.mark.parametrize('model, mode', [(VerticalDisk(), 'kinematic'), (VerticalDisk(), 'dynamic'),
+                                         (ChaplyginSleigh(), 'dynamic'),
+                                         (ChaplyginSleigh(), 'kinematic')])
+def test_batched_fleet_equals_separate_simulations(model, mode):
+    rng = np.random.default_rng(0)
+    starts, commands = rng.normal(size=(4, len(model.state_names))), rng.normal(size=(4, 2))
+    fleet = FleetSimulation(model, mode, 1e-3, starts)
+    fleet.commands = commands.T.copy()
+    for _ in range(500):
+        fleet.step()
+    for i in range(4):
+        single = Simulation(model, mode, 1e-3, starts[i])
+        single.command = commands[i]
+        single.run(0.5)
+        assert np.array_equal(single.state, fleet.state(i))
+
+
+@pytest.fixture(scope='module')
+def fleet():
+    process = started('fleet_sim', NS, vehicles='[a, b, c]',
+                      **{'b.initial_state': '[1.0, 2.0, 0.0, 0.0, 0.0, 0.0]'})
+    yield process
+    assert process.stop() == 0, process.output()
+
+
+def test_each_vehicle_has_its_own_topics_state_and_commands(fleet, probe):
+    odom = {name: probe.listen(Odometry, f'{NS}/{name}/odom') for name in 'abc'}
+    diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
+    pub = probe.publisher(Twist, f'{NS}/b/cmd_vel')
+    bad = probe.publisher(Twist, f'{NS}/c/cmd_vel')
+    command = Twist()
+    command.linear.x, command.angular.z = 0.4, 0.8
+    probe.wait_for(lambda: pub.publish(command) or probe.spin_for(0.05) or (
+        odom['b'] and odom['b'][-1].twist.twist.linear.x == 0.4), 10.0, 'b moving')
+    for _ in range(20):
+        pub.publish(command)
+        probe.spin_for(0.05)
+    nan = Twist()
+    nan.linear.x = math.nan
+    bad.publish(nan)
+    moving = [m for m in odom['b'] if m.twist.twist.linear.x == 0.4]
+    centres = np.array([[m.pose.pose.position.x - 0.5 * math.sin(2 * math.atan2(
+        m.pose.pose.orientation.z, m.pose.pose.orientation.w)),
+        m.pose.pose.position.y + 0.5 * math.cos(2 * math.atan2(
+            m.pose.pose.orientation.z, m.pose.pose.orientation.w))] for m in moving])
+    assert len(moving) > 20 and np.ptp(centres, axis=0).max() < 1e-9
+    assert centres[0] == pytest.approx([1.0, 2.5])  # b started at (1, 2), heading 0
+    a_pose = odom['a'][-1].pose.pose.position
+    assert (a_pose.x, a_pose.y) == (0.0, 0.0) and odom['a'][-1].twist.twist.linear.x == 0.0
+    probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{NS}/fleet_sim') or {}).get(
+        'rejected_cmd_vel') == '1', 5.0, 'the rejection counted')
+    assert diagnostics_of(diagnostics, f'{NS}/fleet_sim')['vehicles'] == '3'
+    probe.call(Empty, f'{NS}/b/reset', Empty.Request())
+    position = probe.wait_messages(f'{NS}/b/odom', 2)[-1].pose.pose.position
+    assert (position.x, position.y) == pytest.approx((1.0, 2.0), abs=0.05)
