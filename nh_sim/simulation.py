@@ -6,10 +6,12 @@ use it directly, so what they check is exactly what the node runs.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from nh_sim.discrete_mechanics import DiscreteLagrangeDalembert, LagrangianForm
-from nh_sim.integrators import INTEGRATORS
+from nh_sim.integrators import INTEGRATORS, rk4_step_floats
 from nh_sim.models.base import Model
 
 
@@ -27,7 +29,8 @@ class Simulation:
         if integrator == 'dla' and not (isinstance(model, LagrangianForm) and mode == 'dynamic'):
             raise ValueError(f'the dla integrator needs the dynamic mode of a model with a '
                              f'Lagrangian form; {type(model).__name__} in {mode} mode has none')
-        self._step = INTEGRATORS.get(integrator)
+        if integrator not in INTEGRATORS and integrator != 'dla':
+            raise ValueError(f'unknown integrator {integrator!r}')
         self.steps = 0
         self.model = model
         self.command = np.zeros(len(model.command_names(mode)))
@@ -41,7 +44,7 @@ class Simulation:
     def model(self, model: Model) -> None:
         """Swap in a model with new parameters; the state is kept."""
         self._model = model
-        self._field = model.vector_field(self.mode)
+        self._field = model.rate_field(self.mode)
         if self.integrator == 'dla':
             self._dla = DiscreteLagrangeDalembert(model, self.dt)
             if hasattr(self, 'state'):
@@ -71,20 +74,34 @@ class Simulation:
 
     def step(self) -> None:
         """Advance one step of ``dt``; a fault freezes the state, time goes on."""
-        t = self.mode_time
+        t = (self.steps - self._reset_step) * self.dt
         self.steps += 1
         if self.fault is not None:
             return
         if self.integrator == 'dla':
-            q, p = self._momentum_state = self._dla.step(*self._momentum_state, self.command)
+            q, p = self._momentum_state = self._dla.step(*self._momentum_state, self._command)
             new = self._model.state_from(q, self._dla.velocity(q, p))
+            finite = bool(np.all(np.isfinite(new)))
         else:
-            new = self._step(self._field, t, self.state, self.command, self.dt)
-        if not np.all(np.isfinite(new)):
+            values = rk4_step_floats(self._field, t, self.state.tolist(), self._command_list,
+                                     self.dt)
+            finite = all(map(math.isfinite, values))
+            new = np.array(values)
+        if not finite:
             self.fault = f'non-finite state at t={self.time:.6f} s; integration stopped'
             return
-        self.state = self._model.constrain(self.mode, self.mode_time, new, self.command)
+        self.state = self._model.constrain(self.mode, t + self.dt, new, self._command)
         self.fault = self._model.fault(self.state)
+
+    @property
+    def command(self) -> np.ndarray:
+        """The input held over the steps: efforts, Twist fields, or nothing."""
+        return self._command
+
+    @command.setter
+    def command(self, value) -> None:
+        self._command = np.array(value, dtype=float)
+        self._command_list = self._command.tolist()
 
     def run(self, duration: float, every: int = 1):
         """Step for ``duration`` seconds; (times, states) sampled every ``every`` steps."""

@@ -31,7 +31,7 @@ def test_batched_fleet_equals_separate_simulations(model, mode):
         single = Simulation(model, mode, 1e-3, starts[i])
         single.command = commands[i]
         single.run(0.5)
-        assert np.array_equal(single.state, fleet.state(i))
+        np.testing.assert_allclose(single.state, fleet.state(i), rtol=0, atol=1e-12)
 
 
 @pytest.fixture(scope='module')

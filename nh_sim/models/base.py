@@ -34,6 +34,15 @@ from typing import ClassVar, Mapping
 import numpy as np
 
 
+def cos(x):
+    """math.cos for a number (the fast single-vehicle path), numpy's for a batch."""
+    return math.cos(x) if isinstance(x, float) else np.cos(x)
+
+
+def sin(x):
+    return math.sin(x) if isinstance(x, float) else np.sin(x)
+
+
 @dataclasses.dataclass(frozen=True)
 class PhysicalParameter:
     """A physical parameter, a number or a fixed-size tuple of numbers, each in a range.
@@ -173,13 +182,24 @@ class Model:
             return 'a state must be finite'
         return None
 
-    def rhs(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """Dynamic mode: dx/dt under the efforts ``u`` (order ``input_names``)."""
+    def rates(self, x, u) -> tuple:
+        """Dynamic mode: dx/dt under the efforts ``u`` (order ``input_names``), as a tuple.
+
+        Written with :func:`cos`/:func:`sin` so that it runs on plain floats (the
+        simulator's hot path: per-step numpy calls on 6-element arrays cost more than
+        the arithmetic) and on rows of an (n, N) batch alike."""
         raise NotImplementedError
 
-    def kinematic(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+    def rhs(self, x, u) -> np.ndarray:
+        """``rates`` as an array."""
+        return np.array(self.rates(x, u))
+
+    def kinematic_rates(self, x, v) -> tuple:
         """Kinematic mode: dx/dt under the velocity inputs ``v`` (order ``twist_fields``)."""
         raise NotImplementedError
+
+    def kinematic(self, x, v) -> np.ndarray:
+        return np.array(self.kinematic_rates(x, v))
 
     def kinematic_state(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
         """The state ``x`` with its velocity coordinates set to realise ``v``."""
@@ -187,13 +207,18 @@ class Model:
 
     # --- what the generic simulator asks of every model, per mode ---------------
 
-    def vector_field(self, mode: str):
-        """f(t, x, command) of ``mode``; t is the time since the mode (re)started."""
+    def rate_field(self, mode: str):
+        """f(t, x, command) -> tuple of ``mode``; t is the time since the mode (re)started."""
         if mode == 'dynamic':
-            return lambda t, x, u: self.rhs(x, u)
+            return lambda t, x, u: self.rates(x, u)
         if mode == 'kinematic':
-            return lambda t, x, v: self.kinematic(x, v)
+            return lambda t, x, v: self.kinematic_rates(x, v)
         raise ValueError(f'{type(self).__name__} has no mode {mode!r}')
+
+    def vector_field(self, mode: str):
+        """``rate_field`` returning arrays (for array states and batches)."""
+        field = self.rate_field(mode)
+        return lambda t, x, u: np.array(field(t, x, u))
 
     def command_names(self, mode: str) -> tuple[str, ...]:
         """The command vector of ``mode``: efforts, Twist fields, or none."""

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from nh_sim.models.base import Model, Outputs, PhysicalParameter
+from nh_sim.models.base import Model, Outputs, PhysicalParameter, cos, sin
 
 
 class CartPendulum(Model):
@@ -42,16 +42,16 @@ class CartPendulum(Model):
         m, l = self.pendulum_mass, self.length
         return m * l**2, m * l, self.cart_mass + m, -m * self.gravity * l
 
-    def rhs(self, x, u):
+    def rates(self, x, u):
         _, phi, s_dot, phi_dot = x
         alpha, beta, gamma, d = self.constants
-        cos, sin = np.cos(phi), np.sin(phi)
-        b_s = u[0] + beta * sin * phi_dot**2
-        b_phi = -d * sin
-        det = alpha * gamma - beta**2 * cos**2
-        s_ddot = (alpha * b_s - beta * cos * b_phi) / det
-        phi_ddot = (gamma * b_phi - beta * cos * b_s) / det
-        return np.array([s_dot, phi_dot, s_ddot, phi_ddot])
+        c, s = cos(phi), sin(phi)
+        b_s = u[0] + beta * s * phi_dot**2
+        b_phi = -d * s
+        det = alpha * gamma - beta**2 * c**2
+        s_ddot = (alpha * b_s - beta * c * b_phi) / det
+        phi_ddot = (gamma * b_phi - beta * c * b_s) / det
+        return s_dot, phi_dot, s_ddot, phi_ddot
 
     def energy(self, x):
         _, phi, s_dot, phi_dot = x

@@ -43,6 +43,8 @@ import math
 import numpy as np
 
 from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
+from nh_sim.models.base import cos as cosine
+from nh_sim.models.base import sin as sine
 
 MIN_JOINT_ARM_FRACTION = 0.05  # c(phi_limit) ≥ this × (d1 + d2)
 
@@ -94,7 +96,7 @@ class RollerRacer(Model):
     def _kinematics(self, phi, v, phi_dot):
         """c, θ', body 2's rolling speed v2 and its coefficients (g_v, g_φ)."""
         d1, d2 = self.d1, self.d2
-        sin, cos = np.sin(phi), np.cos(phi)
+        sin, cos = sine(phi), cosine(phi)
         c = d1 * cos + d2
         g_v = cos + d1 * sin**2 / c
         g_phi = -d1 * d2 * sin / c
@@ -103,7 +105,7 @@ class RollerRacer(Model):
     def _terms(self, phi, v, phi_dot):
         """c, θ', the mass matrix entries, Γ and the drag forces at (φ, v, φ')."""
         d1, d2, i1, i2 = self.d1, self.d2, self.inertia_body1, self.inertia_body2
-        sin, cos = np.sin(phi), np.cos(phi)
+        sin, cos = sine(phi), cosine(phi)
         c, theta_dot, v2, g_v, g_phi = self._kinematics(phi, v, phi_dot)
         coupling = i2 * d1 * cos - i1 * d2
         m11 = self.mass * c**2 + (i1 + i2) * sin**2
@@ -114,50 +116,51 @@ class RollerRacer(Model):
         drag_phi = -self.wheel_damping * g_phi * v2
         return c, theta_dot, coupling, m11, m12, m22, gamma, drag_v, drag_phi
 
-    def rhs(self, x, u):
+    def rates(self, x, u):
         _, _, theta, phi, v, phi_dot = x
         c, theta_dot, coupling, m11, m12, m22, gamma, drag_v, drag_phi = \
             self._terms(phi, v, phi_dot)
-        sin = np.sin(phi)
+        sin = sine(phi)
         b1 = -(self.inertia_body1 + self.inertia_body2) * sin * gamma + c**2 * drag_v
         b2 = c**2 * (u[0] + drag_phi) - coupling * gamma
         det = m11 * m22 - m12**2
         v_dot = (m22 * b1 - m12 * b2) / det
         phi_ddot = (m11 * b2 - m12 * b1) / det
-        return np.array([v * np.cos(theta), v * np.sin(theta), theta_dot, phi_dot,
-                         v_dot, phi_ddot])
+        return v * cosine(theta), v * sine(theta), theta_dot, phi_dot, v_dot, phi_ddot
 
     # --- shape mode: the handlebar follows the gait ----------------------------
 
     def gait(self, t):
         """φ, φ', φ'' of the gait A sin(Ω t)."""
         a, w = self.gait_amplitude, self.gait_frequency
-        return a * np.sin(w * t), a * w * np.cos(w * t), -a * w**2 * np.sin(w * t)
+        return a * sine(w * t), a * w * cosine(w * t), -a * w**2 * sine(w * t)
 
     def shape_rhs(self, t, x):
+        return np.array(self.shape_rates(t, x))
+
+    def shape_rates(self, t, x):
         """Body 1 driven by the prescribed handlebar motion: row 1 of the equations."""
         theta, v = x[2], x[4]
         phi, phi_dot, phi_ddot = self.gait(t)
         c, theta_dot, _, m11, m12, _, gamma, drag_v, _ = self._terms(phi, v, phi_dot)
-        b1 = -(self.inertia_body1 + self.inertia_body2) * np.sin(phi) * gamma + c**2 * drag_v
+        b1 = -(self.inertia_body1 + self.inertia_body2) * sine(phi) * gamma + c**2 * drag_v
         v_dot = (b1 - m12 * phi_ddot) / m11
-        return np.array([v * np.cos(theta), v * np.sin(theta), theta_dot, phi_dot,
-                         v_dot, phi_ddot])
+        return v * cosine(theta), v * sine(theta), theta_dot, phi_dot, v_dot, phi_ddot
 
     def gait_torque(self, t, x):
         """The handlebar torque u the gait takes at time t: row 2 solved for u."""
         phi, phi_dot, phi_ddot = self.gait(t)
         v = x[4]
         c, _, coupling, m11, m12, m22, gamma, drag_v, drag_phi = self._terms(phi, v, phi_dot)
-        v_dot = self.shape_rhs(t, x)[4]
+        v_dot = self.shape_rates(t, x)[4]
         return (m12 * v_dot + m22 * phi_ddot + coupling * gamma) / c**2 - drag_phi
 
     # --- the Model hooks -----------------------------------------------------
 
-    def vector_field(self, mode):
+    def rate_field(self, mode):
         if mode == 'shape':
-            return lambda t, x, u: self.shape_rhs(t, x)
-        return super().vector_field(mode)
+            return lambda t, x, u: self.shape_rates(t, x)
+        return super().rate_field(mode)
 
     def constrain(self, mode, t, x, command):
         """Shape mode: impose the gait. Dynamic: the joint stop at ±phi_limit."""

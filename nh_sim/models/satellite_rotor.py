@@ -75,20 +75,18 @@ class SatelliteRotor(Model):
         j3 = self.rotor_inertia_3
         return l1 * w1, l2 * w2, l3 * w3 + j3 * rate, j3 * (w3 + rate)
 
-    def rhs(self, x, u):
+    def rates(self, x, u):
         qw, qx, qy, qz, w1, w2, w3, _, rate = x
         l1, l2, _ = self.lambdas
         pi3 = self.momenta(x)[2]
         w1_dot = (l2 * w2 * w3 - pi3 * w2) / l1
         w2_dot = (-l1 * w1 * w3 + pi3 * w1) / l2
         w3_dot = ((l1 - l2) * w1 * w2 - u[0]) / self.inertia_3
-        return np.array([
-            0.5 * (-qx * w1 - qy * w2 - qz * w3),
-            0.5 * (qw * w1 + qy * w3 - qz * w2),
-            0.5 * (qw * w2 + qz * w1 - qx * w3),
-            0.5 * (qw * w3 + qx * w2 - qy * w1),
-            w1_dot, w2_dot, w3_dot, rate, u[0] / self.rotor_inertia_3 - w3_dot,
-        ])
+        return (0.5 * (-qx * w1 - qy * w2 - qz * w3),
+                0.5 * (qw * w1 + qy * w3 - qz * w2),
+                0.5 * (qw * w2 + qz * w1 - qx * w3),
+                0.5 * (qw * w3 + qx * w2 - qy * w1),
+                w1_dot, w2_dot, w3_dot, rate, u[0] / self.rotor_inertia_3 - w3_dot)
 
     def constrain(self, mode, t, x, command):
         """Keep the attitude on SO(3): renormalise the quaternion."""

@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from nh_sim.discrete_mechanics import LagrangianForm
-from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
+from nh_sim.models.base import Model, Outputs, PhysicalParameter, cos, planar_outputs, sin
 
 
 class ChaplyginSleigh(Model, LagrangianForm):
@@ -57,25 +57,19 @@ class ChaplyginSleigh(Model, LagrangianForm):
         """k = m a / (I + m a²) of (1.7.3) (1/m)."""
         return self.mass * self.blade_offset / self.inertia_about_blade
 
-    def rhs(self, x, u):
+    def rates(self, x, u):
         _, _, theta, v, omega = x
         force, torque = u
         a = self.blade_offset
-        return np.array([
-            v * np.cos(theta),
-            v * np.sin(theta),
-            omega,
-            a * omega**2 + force / self.mass,
-            (torque - self.mass * a * v * omega) / self.inertia_about_blade,
-        ])
+        return (v * cos(theta), v * sin(theta), omega, a * omega**2 + force / self.mass,
+                (torque - self.mass * a * v * omega) / self.inertia_about_blade)
 
-    def kinematic(self, x, v):
+    def kinematic_rates(self, x, v):
         """Unicycle kinematics of the blade point: x' = v cos θ, y' = v sin θ, θ' = ω."""
         theta = x[2]
         speed, turn_rate = v
         still = 0.0 * speed  # batch-safe zeros
-        return np.array([speed * np.cos(theta), speed * np.sin(theta), turn_rate + still,
-                         still, still])
+        return (speed * cos(theta), speed * sin(theta), turn_rate + still, still, still)
 
     def kinematic_state(self, x, v):
         state = np.array(x, dtype=float)

@@ -36,7 +36,7 @@ import math
 
 import numpy as np
 
-from nh_sim.models.base import Model, Outputs, PhysicalParameter
+from nh_sim.models.base import Model, Outputs, PhysicalParameter, cos, sin
 
 FALL_TILT = math.pi / 2 - 0.02  # rad: lying on the ground
 
@@ -68,26 +68,24 @@ class UnicycleRotor(Model):
             self.gravity
         return math.sqrt(j * m * g * r / (i * (i + m * r**2)))
 
-    def rhs(self, x, u):
-        theta, _, _, phi, _, _, theta_dot, _, psi_dot, phi_dot = x
+    def rates(self, x, u):
+        theta, _, _, phi, _, _, theta_dot, chi_dot, psi_dot, phi_dot = x
         u_psi, u_chi = u
-        m, r, i, j, c, g = (self.mass, self.radius, self.inertia_axle, self.inertia_diameter,
-                            self.rotor_inertia, self.gravity)
-        sin, cos = np.sin(theta), np.cos(theta)
+        m, r, i, j, rotor, g = (self.mass, self.radius, self.inertia_axle,
+                                self.inertia_diameter, self.rotor_inertia, self.gravity)
+        s, c = sin(theta), cos(theta)
         roll_inertia = i + m * r**2
-        omega3 = phi_dot * sin + psi_dot
-        omega3_dot = (u_psi - m * r**2 * phi_dot * theta_dot * cos) / roll_inertia
-        phi_ddot = (2 * j * phi_dot * theta_dot * sin - i * theta_dot * omega3
-                    - u_psi * sin / cos) / (j * cos)
-        psi_ddot = omega3_dot - phi_ddot * sin - phi_dot * theta_dot * cos
-        theta_ddot = (-u_chi - j * phi_dot**2 * sin * cos + roll_inertia * omega3 * phi_dot * cos
-                      + m * g * r * sin) / (j + m * r**2)
-        chi_ddot = u_chi / c - theta_ddot
-        return np.array([
-            theta_dot, x[7], psi_dot, phi_dot,
-            -r * psi_dot * np.cos(phi), -r * psi_dot * np.sin(phi),
-            theta_ddot, chi_ddot, psi_ddot, phi_ddot,
-        ])
+        omega3 = phi_dot * s + psi_dot
+        omega3_dot = (u_psi - m * r**2 * phi_dot * theta_dot * c) / roll_inertia
+        phi_ddot = (2 * j * phi_dot * theta_dot * s - i * theta_dot * omega3
+                    - u_psi * s / c) / (j * c)
+        psi_ddot = omega3_dot - phi_ddot * s - phi_dot * theta_dot * c
+        theta_ddot = (-u_chi - j * phi_dot**2 * s * c + roll_inertia * omega3 * phi_dot * c
+                      + m * g * r * s) / (j + m * r**2)
+        chi_ddot = u_chi / rotor - theta_ddot
+        return (theta_dot, chi_dot, psi_dot, phi_dot,
+                -r * psi_dot * cos(phi), -r * psi_dot * sin(phi),
+                theta_ddot, chi_ddot, psi_ddot, phi_ddot)
 
     def energy(self, x):
         """Kinetic energy on the constraints plus m g R cos θ."""

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from nh_sim.discrete_mechanics import LagrangianForm
-from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
+from nh_sim.models.base import Model, Outputs, PhysicalParameter, cos, planar_outputs, sin
 
 _MASS = 1.0
 _RADIUS = 0.1
@@ -45,29 +45,24 @@ class VerticalDisk(Model, LagrangianForm):
     twist_fields = ('linear.x', 'angular.z')
     modes = ('kinematic', 'dynamic')
 
-    def rhs(self, x, u):
+    def rates(self, x, u):
         """(1.4.4)–(1.4.5) with u = (u_φ, u_θ)."""
         _, _, phi, _, phi_dot, theta_dot = x
         u_phi, u_theta = u
         rolling_speed = self.radius * theta_dot
-        return np.array([
-            rolling_speed * np.cos(phi),
-            rolling_speed * np.sin(phi),
-            phi_dot,
-            theta_dot,
-            u_phi / self.inertia_diameter,
-            u_theta / (self.inertia_axle + self.mass * self.radius**2),
-        ])
+        return (rolling_speed * cos(phi), rolling_speed * sin(phi), phi_dot, theta_dot,
+                u_phi / self.inertia_diameter,
+                u_theta / (self.inertia_axle + self.mass * self.radius**2))
 
-    def kinematic(self, x, v):
+    def kinematic_rates(self, x, v):
         """(1.4.6) with u1 = θ' = v/R and u2 = φ' = ω; the velocities stay constant.
 
         Works on a batch too: x of shape (6, N), v of shape (2, N)."""
         phi = x[2]
         speed, turn_rate = v
         still = 0.0 * speed
-        return np.array([speed * np.cos(phi), speed * np.sin(phi), turn_rate + still,
-                         speed / self.radius, still, still])
+        return (speed * cos(phi), speed * sin(phi), turn_rate + still, speed / self.radius,
+                still, still)
 
     def kinematic_state(self, x, v):
         speed, turn_rate = v
