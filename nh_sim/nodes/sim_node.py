@@ -35,6 +35,7 @@ from nh_sim.nodes.parameters import ParameterError, Spec, declare, refusal
 QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 DIAGNOSTICS_PERIOD = 1.0  # s of wall time
 MAX_BACKLOG_PUBLISH_PERIODS = 10  # a stalled timer drops sim time beyond this
+FAST_PUBLISH_PERIODS_PER_TICK = 10  # real_time_factor 0: work per timer tick (amortises it)
 DEFAULT_POSE_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
 DEFAULT_TWIST_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
 
@@ -277,7 +278,7 @@ class SimNode(Node):
                 self._wall_anchor = (time.monotonic(), sim.steps)
                 target = sim.steps + backlog
         else:
-            target = sim.steps + self._steps_per_publish
+            target = sim.steps + FAST_PUBLISH_PERIODS_PER_TICK * self._steps_per_publish
         while sim.steps < target and self.context.ok():
             self._step()
             if sim.steps % self._steps_per_publish == 0:

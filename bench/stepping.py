@@ -1,0 +1,124 @@
+"""Stepping cost of every model against its floor, and against scipy's solve_ivp.
+
+For each model, 20 s of free motion at dt = 1 ms:
+- ``Simulation.step`` (what the node runs), in steps per second;
+- the floor: a plain-Python RK4 loop written inline here over the model's own
+  right-hand side ``rates`` (for the disk also with the right-hand side inline);
+- scipy ``solve_ivp`` RK45 and DOP853 at the loosest tolerance that reaches the
+  final error of our RK4 (against a DOP853 reference at rtol 1e-13).
+Every time is printed as a ratio to the floor measured in the same run.
+
+    ./dev bench stepping
+"""
+
+from __future__ import annotations
+
+import math
+import platform
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, SatelliteRotor,
+                           UnicycleRotor, VerticalDisk)
+from nh_sim.simulation import Simulation
+
+DT, DURATION = 1e-3, 20.0
+STEPS = int(DURATION / DT)
+CASES = [
+    (VerticalDisk(), [0, 0, 0, 0, 1.0, 3.0]),
+    (ChaplyginSleigh(), [0, 0, 0, -0.5, 1.5]),
+    (RollerRacer(), [0, 0, 0, -0.2, 1.0, 0.2]),
+    (UnicycleRotor(), [0.02, 0, 0, 0, 0, 0, 0, 0, 6.6, 0]),
+    (CartPendulum(), [0, 2.5, 0.3, 1.0]),
+    (SatelliteRotor(), [1, 0, 0, 0, 0.3, -0.2, 0.5, 0, 0.7]),
+]
+
+
+def floor_seconds(model, x0, steps):
+    """Inline RK4 over model.rates on Python floats: the least a Python stepper can cost."""
+    rates, u, h = model.rates, [0.0] * len(model.input_names), DT
+    x = [float(v) for v in x0]
+    start = time.perf_counter()
+    for _ in range(steps):
+        k1 = rates(x, u)
+        k2 = rates([a + 0.5 * h * b for a, b in zip(x, k1)], u)
+        k3 = rates([a + 0.5 * h * b for a, b in zip(x, k2)], u)
+        k4 = rates([a + h * b for a, b in zip(x, k3)], u)
+        x = [a + h / 6 * (b + 2 * c + 2 * d + e) for a, b, c, d, e in zip(x, k1, k2, k3, k4)]
+    return time.perf_counter() - start
+
+
+def disk_fully_inline_seconds(disk, x0, steps):
+    """The disk with its right-hand side (1.4.4)–(1.4.5) inline too."""
+    r, h = disk.radius, DT
+    px, py, phi, theta, phi_dot, theta_dot = (float(v) for v in x0)
+    start = time.perf_counter()
+    for _ in range(steps):  # with u = 0 the rates of φ', θ' vanish
+        k1 = (r * theta_dot * math.cos(phi), r * theta_dot * math.sin(phi))
+        p2 = phi + 0.5 * h * phi_dot
+        k2 = (r * theta_dot * math.cos(p2), r * theta_dot * math.sin(p2))
+        k4p = phi + h * phi_dot
+        k4 = (r * theta_dot * math.cos(k4p), r * theta_dot * math.sin(k4p))
+        px += h / 6 * (k1[0] + 4 * k2[0] + k4[0])
+        py += h / 6 * (k1[1] + 4 * k2[1] + k4[1])
+        phi += h * phi_dot
+        theta += h * theta_dot
+    return time.perf_counter() - start
+
+
+def simulation_seconds(model, x0, steps):
+    sim = Simulation(model, 'dynamic', DT, x0)
+    start = time.perf_counter()
+    for _ in range(steps):
+        sim.step()
+    return time.perf_counter() - start, sim.state
+
+
+def solve_ivp_row(model, x0, target_error, reference):
+    u = np.zeros(len(model.input_names))
+    def field(t, x):
+        return model.rhs(x, u)
+    result = {}
+    for method in ('RK45', 'DOP853'):
+        for exponent in range(3, 14):
+            tolerance = 10.0**-exponent
+            start = time.perf_counter()
+            solution = solve_ivp(field, (0, DURATION), x0, method=method, rtol=tolerance,
+                                 atol=tolerance)
+            seconds = time.perf_counter() - start
+            if np.max(np.abs(solution.y[:, -1] - reference)) <= max(target_error, 1e-12):
+                result[method] = (seconds, tolerance)
+                break
+        else:
+            result[method] = (math.nan, math.nan)
+    return result
+
+
+def main() -> None:
+    print(f'# {platform.node()} {platform.machine()}, Python {platform.python_version()}, '
+          f'numpy {np.__version__}; 20 s of free motion at dt = 1 ms')
+    print('| model | floor (steps/s) | Simulation.step / floor | RK4 final error '
+          '| solve_ivp RK45 / floor (rtol) | DOP853 / floor (rtol) |')
+    print('|---|---|---|---|---|---|')
+    for model, x0 in CASES:
+        x0 = np.array(x0, dtype=float)
+        floor = floor_seconds(model, x0, STEPS)
+        ours, final = simulation_seconds(model, x0, STEPS)
+        reference = solve_ivp(lambda t, x: model.rhs(x, np.zeros(len(model.input_names))),
+                              (0, DURATION), x0, method='DOP853', rtol=1e-13,
+                              atol=1e-13).y[:, -1]
+        error = float(np.max(np.abs(final - reference)))
+        ivp = solve_ivp_row(model, x0, error, reference)
+        print(f'| {type(model).__name__} | {STEPS / floor:,.0f} | {ours / floor:.2f} | '
+              f'{error:.1e} | {ivp["RK45"][0] / floor:.2f} ({ivp["RK45"][1]:.0e}) | '
+              f'{ivp["DOP853"][0] / floor:.2f} ({ivp["DOP853"][1]:.0e}) |')
+        if isinstance(model, VerticalDisk):
+            inline = disk_fully_inline_seconds(model, x0, STEPS)
+            print(f'| VerticalDisk, rhs inline too | {STEPS / inline:,.0f} | '
+                  f'{ours / inline:.2f} | | | |')
+
+
+if __name__ == '__main__':
+    main()
