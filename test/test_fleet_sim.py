@@ -69,6 +69,6 @@ def test_each_vehicle_has_its_own_topics_state_and_commands(fleet, probe):
     probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{NS}/fleet_sim') or {}).get(
         'rejected_cmd_vel') == '1', 5.0, 'the rejection counted')
     assert diagnostics_of(diagnostics, f'{NS}/fleet_sim')['vehicles'] == '3'
-    probe.call(Empty, f'{NS}/b/reset', Empty.Request())
+    probe.call(Empty, f'{NS}/fleet_sim/reset', Empty.Request())
     position = probe.wait_messages(f'{NS}/b/odom', 2)[-1].pose.pose.position
     assert (position.x, position.y) == pytest.approx((1.0, 2.0), abs=0.05)

@@ -3,9 +3,9 @@
 Parameters ``model`` (``disk`` | ``sleigh``) and ``vehicles`` (namespaces,
 e.g. [robot1, robot2]) are read first; every vehicle then has its topics under
 its namespace exactly as ``disk_sim -r __ns:=/robotK`` would (``robotK/odom``,
-``robotK/joint_states``, ``robotK/cmd_vel`` or ``robotK/effort_cmd``), its own
-``robotK.initial_state`` (default: ``initial_state``) and a ``robotK/reset``
-service; ``~/reset`` resets them all. All the common parameters of the
+``robotK/joint_states``, ``robotK/cmd_vel`` or ``robotK/effort_cmd``) and its own
+``robotK.initial_state`` (default: ``initial_state``); ``~/reset`` resets them all
+(no per-vehicle services: every entity costs each executor wait, see bench/fleet.py). All the common parameters of the
 simulators apply to the whole fleet. Several fleet_sim processes on several
 hosts in one ROS domain make a larger fleet: DDS does the distribution.
 """
@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import numpy as np
 from rclpy.node import Node
-from std_srvs.srv import Empty
 
 from nh_sim.fleet import FleetSimulation
 from nh_sim.models import ChaplyginSleigh, VerticalDisk
@@ -40,9 +39,6 @@ class FleetNode(SimNode):
         self._names = names
         self._prefixes = tuple(f'{name}/' for name in names)
         self._setup(FLEET_MODELS[first['model']])
-        for i, name in enumerate(names):
-            self.create_service(Empty, f'{name}/reset',
-                                lambda request, response, i=i: self._reset_one(i, response))
 
     def _initial_state_of(self, name: str):
         parameter = f'{name}.initial_state'

@@ -61,10 +61,27 @@ def odometry(outputs: Outputs, stamp: Time, frame_id: str, child_frame_id: str,
              pose_covariance_diagonal: Sequence[float],
              twist_covariance_diagonal: Sequence[float]) -> Odometry:
     """``nav_msgs/Odometry``: pose in ``frame_id``, twist in ``child_frame_id`` (REP-105)."""
+    msg = odometry_template(frame_id, child_frame_id, pose_covariance_diagonal,
+                            twist_covariance_diagonal)
+    fill_odometry(msg, outputs, stamp)
+    return msg
+
+
+def odometry_template(frame_id: str, child_frame_id: str,
+                      pose_covariance_diagonal: Sequence[float],
+                      twist_covariance_diagonal: Sequence[float]) -> Odometry:
+    """An Odometry with the parts that rarely change: frames and covariances."""
     msg = Odometry()
-    msg.header.stamp = stamp
     msg.header.frame_id = frame_id
     msg.child_frame_id = child_frame_id
+    msg.pose.covariance = _diagonal_covariance(pose_covariance_diagonal)
+    msg.twist.covariance = _diagonal_covariance(twist_covariance_diagonal)
+    return msg
+
+
+def fill_odometry(msg: Odometry, outputs: Outputs, stamp: Time) -> None:
+    """Write the stamp, pose and twist of ``outputs`` into ``msg`` (reused every publish)."""
+    msg.header.stamp = stamp
     pose = msg.pose.pose
     pose.position.x, pose.position.y, pose.position.z = outputs.position
     (pose.orientation.w, pose.orientation.x,
@@ -72,16 +89,15 @@ def odometry(outputs: Outputs, stamp: Time, frame_id: str, child_frame_id: str,
     twist = msg.twist.twist
     twist.linear.x, twist.linear.y, twist.linear.z = outputs.linear_velocity
     twist.angular.x, twist.angular.y, twist.angular.z = outputs.angular_velocity
-    msg.pose.covariance = _diagonal_covariance(pose_covariance_diagonal)
-    msg.twist.covariance = _diagonal_covariance(twist_covariance_diagonal)
-    return msg
 
 
 def joint_state(outputs: Outputs, efforts: Sequence[float], names: Sequence[str],
-                stamp: Time) -> JointState:
-    msg = JointState()
+                stamp: Time, msg: JointState | None = None) -> JointState:
+    """``sensor_msgs/JointState`` of ``outputs``; fills ``msg`` when given (reuse)."""
+    if msg is None:
+        msg = JointState()
+        msg.name = list(names)
     msg.header.stamp = stamp
-    msg.name = list(names)
     msg.position = list(outputs.joint_positions)
     msg.velocity = list(outputs.joint_velocities)
     msg.effort = list(efforts)

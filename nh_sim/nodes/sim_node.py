@@ -19,6 +19,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
@@ -85,7 +86,7 @@ class VehicleTopics:
     ``on_change(command)`` hands every new (or expired) command to the simulation."""
 
     def __init__(self, node: Node, prefix: str, model_class: type[Model], mode: str,
-                 stamped: bool, on_change) -> None:
+                 stamped: bool, on_change, quiet: bool = False) -> None:
         self.prefix = prefix
         self._on_change = on_change
         self._node = node
@@ -95,17 +96,26 @@ class VehicleTopics:
         self.timed_out = True
         self.rejected = Counter()
         self.accepted = 0
-        self.odom_pub = node.create_publisher(Odometry, prefix + 'odom', QOS)
-        self.joint_pub = (node.create_publisher(JointState, prefix + 'joint_states', QOS)
+        self._odom_key, self._odom, self._joints = None, None, None
+        # a fleet drops the per-entity QoS event handlers: each one costs every executor
+        # wait a little, and hundreds of them dominate (bench/fleet.py)
+        events = {'event_callbacks': PublisherEventCallbacks(use_default_callbacks=False)} \
+            if quiet else {}
+        sub_events = {'event_callbacks': SubscriptionEventCallbacks(use_default_callbacks=False)} \
+            if quiet else {}
+        self.odom_pub = node.create_publisher(Odometry, prefix + 'odom', QOS, **events)
+        self.joint_pub = (node.create_publisher(JointState, prefix + 'joint_states', QOS,
+                                                **events)
                           if model_class.joint_names else None)
         if mode == 'dynamic':
             node.create_subscription(Float64MultiArray, prefix + 'effort_cmd', self._on_effort,
-                                     QOS)
+                                     QOS, **sub_events)
         elif mode == 'kinematic' and stamped:
             node.create_subscription(TwistStamped, prefix + 'cmd_vel',
-                                     lambda msg: self._on_twist(msg.twist), QOS)
+                                     lambda msg: self._on_twist(msg.twist), QOS, **sub_events)
         elif mode == 'kinematic':
-            node.create_subscription(Twist, prefix + 'cmd_vel', self._on_twist, QOS)
+            node.create_subscription(Twist, prefix + 'cmd_vel', self._on_twist, QOS,
+                                     **sub_events)
 
     def _accept(self, topic: str, command, reason: str | None) -> None:
         if reason is not None:
@@ -141,10 +151,17 @@ class VehicleTopics:
         self.timed_out = True
 
     def publish(self, outputs, efforts, stamp, frames, covariances) -> None:
-        self.odom_pub.publish(msgs.odometry(outputs, stamp, *frames, *covariances))
+        """Publish odom and joint_states, reusing this vehicle's two message objects."""
+        key = (frames, tuple(covariances[0]), tuple(covariances[1]))
+        if key != self._odom_key:
+            self._odom = msgs.odometry_template(*frames, *covariances)
+            self._odom_key = key
+        msgs.fill_odometry(self._odom, outputs, stamp)
+        self.odom_pub.publish(self._odom)
         if self.joint_pub is not None:
-            self.joint_pub.publish(msgs.joint_state(outputs, efforts,
-                                                    self._model_class.joint_names, stamp))
+            self._joints = msgs.joint_state(outputs, efforts, self._model_class.joint_names,
+                                            stamp, self._joints)
+            self.joint_pub.publish(self._joints)
 
 
 class SimNode(Node):
@@ -172,7 +189,8 @@ class SimNode(Node):
         self._reported_fault = None
         self._vehicles = [VehicleTopics(self, prefix, model_class, self._mode,
                                         values['enable_stamped_cmd_vel'],
-                                        lambda command, i=i: self._set_command(i, command))
+                                        lambda command, i=i: self._set_command(i, command),
+                                        quiet=len(self._prefixes) > 1)
                           for i, prefix in enumerate(self._prefixes)]
         self._clock_pub = (self.create_publisher(Clock, '/clock', QOS)
                            if values['publish_clock'] else None)
