@@ -47,3 +47,18 @@ def test_controller_configs_name_declared_parameters(executable):
         spec = known.get(name)
         if spec is not None:
             assert type(value) is type(spec.default) and spec.problem(value) is None, name
+
+
+def test_fleet_config_names_declared_parameters():
+    from nh_sim.nodes.fleet_node import FLEET_MODELS
+    document = yaml.safe_load((CONFIG / 'fleet_sim.yaml').read_text())
+    values = document['fleet_sim']['ros__parameters']
+    model_class = FLEET_MODELS[values['model']]
+    specs = {spec.name: spec for spec in common_specs(model_class)}
+    for vehicle in values['vehicles']:
+        if vehicle in values:  # per-vehicle block: only initial_state
+            assert set(values[vehicle]) == {'initial_state'}
+            assert model_class().state_problem(
+                np.array(values[vehicle]['initial_state'], dtype=float)) is None
+    rest = {k: v for k, v in values.items() if k not in values['vehicles']}
+    assert set(rest) - {'model', 'vehicles'} <= set(specs)
