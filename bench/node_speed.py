@@ -76,8 +76,9 @@ def fastest(node):
     for executable, model_class in SIMULATORS.items():
         ns = f'/bench_{executable}'
         model = model_class()
+        initial = [float(v) for v in model.default_state()]
         sim = Started([str(BIN / executable), '--ros-args', '-r', f'__ns:={ns}',
-                       '-p', 'real_time_factor:=0.0', '-p', f'initial_state:={list(map(float, model.default_state()))}'])
+                       '-p', 'real_time_factor:=0.0', '-p', f'initial_state:={initial}'])
         reports = []
         sub = node.create_subscription(DiagnosticArray, '/diagnostics', lambda a: reports.extend(
             kv.value for s in a.status if s.name.startswith(ns) for kv in s.values

@@ -36,15 +36,6 @@ class FleetSimulation:
             self.reset(i, state)
 
     @property
-    def model(self) -> Model:
-        return self._model
-
-    @model.setter
-    def model(self, model: Model) -> None:
-        self._model = model
-        self._field = model.vector_field(self.mode)
-
-    @property
     def time(self) -> float:
         return self.steps * self.dt
 
@@ -53,16 +44,17 @@ class FleetSimulation:
 
     def reset(self, i: int, state) -> None:
         state = np.asarray(state, dtype=float)
-        reason = self._model.state_problem(state)
+        reason = self.model.state_problem(state)
         if reason is not None:
             raise ValueError(reason)
-        self.states[:, i] = self._model.constrain(self.mode, 0.0, state, self.commands[:, i])
+        self.states[:, i] = self.model.constrain(self.mode, 0.0, state, self.commands[:, i])
         self.faults[i] = None
 
     def step(self) -> None:
         """One RK4 step of every vehicle (faulted ones stay frozen)."""
-        new = self._step(self._field, 0.0, self.states, self.commands, self.dt)
-        new = self._model.constrain(self.mode, 0.0, new, self.commands)
+        field = self.model.vector_field(self.mode)  # the model may have been swapped
+        new = self._step(field, 0.0, self.states, self.commands, self.dt)
+        new = self.model.constrain(self.mode, 0.0, new, self.commands)
         finite = np.all(np.isfinite(new), axis=0)
         for i in np.flatnonzero(~finite):
             if self.faults[i] is None:
@@ -72,5 +64,5 @@ class FleetSimulation:
         self.steps += 1
 
     def applied_efforts(self, i: int) -> tuple[float, ...]:
-        return self._model.applied_efforts(self.mode, self.time, self.states[:, i],
+        return self.model.applied_efforts(self.mode, self.time, self.states[:, i],
                                            self.commands[:, i])

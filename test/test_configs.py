@@ -30,7 +30,8 @@ def test_config_matches_the_declared_parameters(executable):
 
 def test_every_simulator_is_a_console_script():
     from importlib.metadata import entry_points
-    scripts = {e.name for e in entry_points(group='console_scripts') if e.value.startswith('nh_sim')}
+    scripts = {e.name for e in entry_points(group='console_scripts')
+               if e.value.startswith('nh_sim')}
     assert set(SIMULATORS) <= scripts
 
 

@@ -26,7 +26,8 @@ STAMPED = '/test_disk_stamped'
 
 @pytest.fixture(scope='module')
 def kinematic_sim():
-    sim = NodeProcess('disk_sim', '-r', f'__ns:={KIN}', '-p', 'initial_state:=[0.2, -0.1, 0.3, 0.0, 0.0, 0.0]',
+    sim = NodeProcess('disk_sim', '-r', f'__ns:={KIN}',
+                      '-p', 'initial_state:=[0.2, -0.1, 0.3, 0.0, 0.0, 0.0]',
                       '-p', 'cmd_vel_timeout:=1.0')
     yield sim
     assert sim.stop() == 0, sim.output()

@@ -17,9 +17,9 @@ from rosutil import diagnostics_of, started
 NS = '/test_fleet'
 
 
-@pytest.mark.parametrize('model, mode', [(VerticalDisk(), 'kinematic'), (VerticalDisk(), 'dynamic'),
-                                         (ChaplyginSleigh(), 'dynamic'),
-                                         (ChaplyginSleigh(), 'kinematic')])
+@pytest.mark.parametrize('model, mode', [
+    (VerticalDisk(), 'kinematic'), (VerticalDisk(), 'dynamic'),
+    (ChaplyginSleigh(), 'dynamic'), (ChaplyginSleigh(), 'kinematic')])
 def test_batched_fleet_equals_separate_simulations(model, mode):
     rng = np.random.default_rng(0)
     starts, commands = rng.normal(size=(4, len(model.state_names))), rng.normal(size=(4, 2))

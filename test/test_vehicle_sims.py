@@ -112,7 +112,8 @@ def test_unicycle_rolls_upright_then_falls_after_reset(sims, probe):
         assert o.twist.twist.linear.x == pytest.approx(-UnicycleRotor().radius * j.velocity[0],
                                                        rel=1e-12)
     at_rest = [0.05] + [0.0] * 9
-    assert probe.set_parameters(f'{UNI_NS}/unicycle_rotor_sim', initial_state=at_rest)[0].successful
+    results = probe.set_parameters(f'{UNI_NS}/unicycle_rotor_sim', initial_state=at_rest)
+    assert results[0].successful
     probe.call(Empty, f'{UNI_NS}/unicycle_rotor_sim/reset', Empty.Request())
     status = probe.wait_for(lambda: (diagnostics_of(diagnostics, UNI_NS) or {}).get(
         '_level') == DiagnosticStatus.ERROR and diagnostics_of(diagnostics, UNI_NS),

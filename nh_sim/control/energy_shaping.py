@@ -171,8 +171,8 @@ class SatelliteShaping:
         return 1.0 - self.model.inertia_3 / self.model.lambdas[1]
 
     def energy_casimir(self, x) -> float:
-        """H_c − |Π|²/(2λ2), H_c = ½(Π1²/λ1 + Π2²/λ2 + (1 − k)Π3²/I3) − c Π3/I3 with the
-        conserved c = l3 − k Π3 (∂H_c/∂Π = Ω); conserved by the law without damping."""
+        """H_c − |Π|²/(2λ2), H_c = ½(Π1²/λ1 + Π2²/λ2 + (1 − k)Π3²/I3) − c Π3/I3
+        with the conserved c = l3 − k Π3 (∂H_c/∂Π = Ω); conserved by the undamped law."""
         l1, l2, _ = self.model.lambdas
         pi1, pi2, pi3, l3 = self.model.momenta(x)
         i3 = self.model.inertia_3

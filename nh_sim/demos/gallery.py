@@ -26,6 +26,22 @@ from nh_sim.nodes.stabiliser_node import SPECS as STABILISER_SPECS, make_law
 from nh_sim.simulation import Simulation
 
 
+def labelled(axes, xlabel: str, ylabel: str, title: str | None = None,
+             legend: bool = False) -> None:
+    axes.set_xlabel(xlabel)
+    axes.set_ylabel(ylabel)
+    if title:
+        axes.set_title(title)
+    if legend:
+        axes.legend()
+
+
+def saved(plt, figure, path: Path) -> None:
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
 def sleigh_figures(plt, out: Path) -> None:
     sleigh = ChaplyginSleigh()
     figure, axes = plt.subplots(figsize=(6, 5))
@@ -35,22 +51,15 @@ def sleigh_figures(plt, out: Path) -> None:
         axes.plot(states[:, 3], states[:, 4], color='C0')
         axes.plot(states[0, 3], states[0, 4], 'o', color='C0', markersize=3)
     axes.axhline(0, color='0.5', linewidth=0.8)
-    axes.set_xlabel('v (m/s)')
-    axes.set_ylabel('omega (rad/s)')
-    axes.set_title('Chaplygin sleigh phase portrait (Fig. 1.7.2)')
-    figure.tight_layout()
-    figure.savefig(out / 'sleigh_phase_portrait.png', dpi=100)
-    plt.close(figure)
+    labelled(axes, 'v (m/s)', 'omega (rad/s)', 'Chaplygin sleigh phase portrait (Fig. 1.7.2)')
+    saved(plt, figure, out / 'sleigh_phase_portrait.png')
     figure, axes = plt.subplots(figsize=(6, 5))
     _, states = Simulation(sleigh, 'dynamic', 2e-3, [0, 0, 0, -0.5, 1.5]).run(20.0, every=10)
     axes.plot(states[:, 0], states[:, 1])
     axes.set_aspect('equal')
-    axes.set_xlabel('x (m)')
-    axes.set_ylabel('y (m)')
-    axes.set_title('Chaplygin sleigh trajectory (Fig. 1.7.3), v0 = -0.5, omega0 = 1.5')
-    figure.tight_layout()
-    figure.savefig(out / 'sleigh_trajectory.png', dpi=100)
-    plt.close(figure)
+    labelled(axes, 'x (m)', 'y (m)',
+             'Chaplygin sleigh trajectory (Fig. 1.7.3), v0 = -0.5, omega0 = 1.5')
+    saved(plt, figure, out / 'sleigh_trajectory.png')
 
 
 def roller_racer_figure(plt, out: Path) -> None:
@@ -61,15 +70,10 @@ def roller_racer_figure(plt, out: Path) -> None:
         label = f'wheel_damping = {damping} N s/m'
         path_axes.plot(states[:, 0], states[:, 1], label=label)
         speed_axes.plot(times, states[:, 4], label=label)
-    path_axes.set_xlabel('x (m)')
-    path_axes.set_ylabel('y (m)')
-    path_axes.set_title('Roller racer under the gait phi = 0.5 sin(2t), 30 s from rest')
-    path_axes.legend()
-    speed_axes.set_xlabel('t (s)')
-    speed_axes.set_ylabel('forward speed v (m/s)')
-    figure.tight_layout()
-    figure.savefig(out / 'roller_racer_gait.png', dpi=100)
-    plt.close(figure)
+    labelled(path_axes, 'x (m)', 'y (m)',
+             'Roller racer under the gait phi = 0.5 sin(2t), 30 s from rest', legend=True)
+    labelled(speed_axes, 't (s)', 'forward speed v (m/s)')
+    saved(plt, figure, out / 'roller_racer_gait.png')
 
 
 def unicycle_figure(plt, out: Path) -> None:
@@ -82,13 +86,9 @@ def unicycle_figure(plt, out: Path) -> None:
         times, states = Simulation(unicycle, 'dynamic', 1e-3, x0).run(6.0, every=10)
         axes.plot(times, states[:, 0], label=f"wheel rate {factor} x critical")
     axes.axhline(np.pi / 2, color='0.5', linestyle=':', label='on the ground')
-    axes.set_xlabel('t (s)')
-    axes.set_ylabel('tilt theta (rad)')
-    axes.set_title('Unicycle with rotor: tilt from 0.05 rad, no control')
-    axes.legend()
-    figure.tight_layout()
-    figure.savefig(out / 'unicycle_fall.png', dpi=100)
-    plt.close(figure)
+    labelled(axes, 't (s)', 'tilt theta (rad)',
+             'Unicycle with rotor: tilt from 0.05 rad, no control', legend=True)
+    saved(plt, figure, out / 'unicycle_fall.png')
 
 
 def stabiliser_defaults(system: str, law: str) -> dict:
@@ -110,9 +110,7 @@ def cart_pendulum_figure(plt, out: Path) -> None:
     angle_axes.legend()
     cart_axes.set_ylabel('s (m, clipped at 2)')
     cart_axes.set_xlabel('t (s)')
-    figure.tight_layout()
-    figure.savefig(out / 'cart_pendulum_laws.png', dpi=100)
-    plt.close(figure)
+    saved(plt, figure, out / 'cart_pendulum_laws.png')
 
 
 def satellite_figure(plt, out: Path) -> None:
@@ -125,13 +123,9 @@ def satellite_figure(plt, out: Path) -> None:
         momenta = np.array([model.momenta(x)[:3] for x in states])
         angle = np.degrees(np.arccos(np.abs(momenta[:, 1]) / np.linalg.norm(momenta, axis=1)))
         axes.plot(times, angle, label=f'law {law_name}')
-    axes.set_xlabel('t (s)')
-    axes.set_ylabel('angle of Pi from the middle axis (deg)')
-    axes.set_title('Satellite spinning about its middle axis, 0.01 rad/s perturbation')
-    axes.legend()
-    figure.tight_layout()
-    figure.savefig(out / 'satellite_spin.png', dpi=100)
-    plt.close(figure)
+    labelled(axes, 't (s)', 'angle of Pi from the middle axis (deg)',
+             'Satellite spinning about its middle axis, 0.01 rad/s perturbation', legend=True)
+    saved(plt, figure, out / 'satellite_spin.png')
 
 
 FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure, cart_pendulum_figure,

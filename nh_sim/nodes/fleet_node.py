@@ -5,9 +5,10 @@ e.g. [robot1, robot2]) are read first; every vehicle then has its topics under
 its namespace exactly as ``disk_sim -r __ns:=/robotK`` would (``robotK/odom``,
 ``robotK/joint_states``, ``robotK/cmd_vel`` or ``robotK/effort_cmd``) and its own
 ``robotK.initial_state`` (default: ``initial_state``); ``~/reset`` resets them all
-(no per-vehicle services: every entity costs each executor wait, see bench/fleet.py). All the common parameters of the
-simulators apply to the whole fleet. Several fleet_sim processes on several
-hosts in one ROS domain make a larger fleet: DDS does the distribution.
+(no per-vehicle services: every entity costs each executor wait, see bench/fleet.py).
+All the common parameters of the simulators apply to the whole fleet. Several
+fleet_sim processes on several hosts in one ROS domain make a larger fleet: DDS does
+the distribution.
 """
 
 from __future__ import annotations
