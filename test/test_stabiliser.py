@@ -36,26 +36,27 @@ def start_pair(processes, probe, namespace, sim, law, sim_parameters, stabiliser
 
 
 def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe):
-    cases = {'/test_cart_full': 'full', '/test_cart_off': 'off'}
-    joints = {}
-    for namespace, law in cases.items():
-        on_clock = law != 'off'
-        start_pair(processes, probe, namespace, 'cart_pendulum_sim', law,
-                   dict(initial_state=[0.0, 0.5, 0.0, 0.0], publish_rate=100.0,
-                        publish_clock=on_clock), dict(use_sim_time=on_clock))
-        joints[namespace] = probe.listen(JointState, f'{namespace}/joint_states')
-    for namespace in cases:
-        probe.call(Empty, f'{namespace}/cart_pendulum_sim/reset', Empty.Request())
-    start = {ns: stamp_seconds(probe.wait_messages(f'{ns}/joint_states', 1)[0]) for ns in cases}
-    probe.wait_for(lambda: all(stamp_seconds(joints[ns][-1]) - start[ns] >= 20.0
-                               for ns in cases), 40.0, '20 s of simulation')
-    caught = [j for j in joints['/test_cart_full']
-              if stamp_seconds(j) - start['/test_cart_full'] <= 20.0]
+    """The loop is closed at 5 % of real time (discovery takes a while and the upright
+    pendulum falls in tenths of a second), then the simulator is set to real time."""
+    full, off = '/test_cart_full', '/test_cart_off'
+    joints = {ns: probe.listen(JointState, f'{ns}/joint_states') for ns in (full, off)}
+    efforts = probe.listen(Float64MultiArray, f'{full}/effort_cmd')
+    processes.append(started('stabiliser', full, law='full', use_sim_time=True))
+    processes.append(started('cart_pendulum_sim', full, initial_state=[0.0, 0.5, 0.0, 0.0],
+                             publish_rate=100.0, publish_clock=True, real_time_factor=0.05))
+    probe.wait_for(lambda: any(e.data[0] != 0.0 for e in efforts), 30.0, 'the law acting')
+    assert probe.set_parameters(f'{full}/cart_pendulum_sim',
+                                real_time_factor=1.0)[0].successful
+    processes.append(started('stabiliser', off, law='off'))
+    processes.append(started('cart_pendulum_sim', off, initial_state=[0.0, 0.5, 0.0, 0.0]))
+    probe.wait_for(lambda: all(joints[ns] and stamp_seconds(joints[ns][-1]) >= 20.0
+                               for ns in (full, off)), 60.0, '20 s of simulation')
+    caught = [j for j in joints[full] if stamp_seconds(j) <= 20.0]
+    assert max(abs(j.position[1]) for j in caught) < 0.76  # never left the law's domain
     s, phi = caught[-1].position
     assert abs(phi) < 0.01 and abs(s) < 0.02, (s, phi)
-    assert max(abs(j.position[1]) for j in joints['/test_cart_off']) > 1.0
-    assert all(j.effort[0] == 0.0 for j in joints['/test_cart_off'])
-    assert 'not acting: no joint_states yet' in processes[1].output()
+    assert max(abs(j.position[1]) for j in joints[off]) > 1.0
+    assert all(j.effort[0] == 0.0 for j in joints[off])
 
 
 def test_stabiliser_refuses_bad_gains_and_acts_on_nothing_stale(processes, probe):
@@ -64,6 +65,7 @@ def test_stabiliser_refuses_bad_gains_and_acts_on_nothing_stale(processes, probe
     efforts = probe.listen(Float64MultiArray, f'{namespace}/effort_cmd')
     probe.wait_messages(f'{namespace}/effort_cmd', 5)
     assert all(list(e.data) == [0.0] for e in efforts)  # no measurement: zero effort
+    assert 'not acting: no joint_states yet' in processes[0].output()
     result = probe.set_parameters(f'{namespace}/stabiliser', kappa=5.0)[0]
     assert not result.successful and 'kappa' in result.reason
     result = probe.set_parameters(f'{namespace}/stabiliser', law='sliding')[0]
