@@ -94,3 +94,27 @@ def test_satellite_middle_axis_spin(processes, probe, law, stays):
     probe.wait_for(lambda: stamp_seconds(odom[-1]) - start >= 60.0, 40.0, '60 s of simulation')
     worst = max(middle_axis_deviation(o) for o in odom if stamp_seconds(o) >= start)
     assert (worst < 5.0) if stays else (worst > 45.0), worst
+
+
+def test_stabiliser_acts_only_on_fresh_finite_in_domain_measurements(processes, probe):
+    namespace = '/test_stabiliser_inputs'
+    processes.append(started('stabiliser', namespace, law='full'))
+    efforts = probe.listen(Float64MultiArray, f'{namespace}/effort_cmd')
+    pub = probe.publisher(JointState, f'{namespace}/joint_states')
+
+    def feed(phi, seconds=0.4):
+        msg = JointState(name=['cart', 'pendulum'], position=[0.0, phi], velocity=[0.0, 0.0])
+        for _ in range(int(seconds / 0.02)):
+            pub.publish(msg)
+            probe.spin_for(0.02)
+        return efforts[-1].data[0]
+
+    assert feed(0.3) != 0.0  # in the domain: acts
+    assert feed(math.nan) == 0.0
+    assert feed(1.0) == 0.0  # |phi| > 0.762 rad: outside the domain of the law
+    assert feed(0.3) != 0.0
+    probe.spin_for(1.0)  # > measurement_timeout (0.5 s)
+    assert efforts[-1].data[0] == 0.0
+    output = processes[0].output()
+    for reason in ('non-finite measurement', 'outside the domain', 'is stale'):
+        assert reason in output, reason

@@ -14,6 +14,7 @@ declared with the same names and defaults as the simulator's.
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -92,6 +93,7 @@ class StabiliserNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._joints = None
         self._odom = None
+        self._last_reason = None
         self._received = {}
         self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
         self.create_subscription(JointState, 'joint_states', self._on_joints, QOS)
@@ -157,6 +159,14 @@ class StabiliserNode(Node):
                 effort = shaping.saturate(self._law(state), self._values['max_effort'])
                 if not math.isfinite(effort):
                     effort, reason = 0.0, 'non-finite effort'
-            if reason is not None:
-                self.get_logger().warning(f'not acting: {reason}', throttle_duration_sec=1.0)
+            self._report(reason)
         self._pub.publish(Float64MultiArray(data=[float(effort)]))
+
+    def _report(self, reason: str | None) -> None:
+        """Warn at once when the reason for not acting changes, then at most 1/s."""
+        kind = re.sub(r'[-+]?\d[\d.e+-]*', '#', reason) if reason is not None else None
+        if kind is not None and kind != self._last_reason:
+            self.get_logger().warning(f'not acting: {reason}')
+        elif kind is not None:
+            self.get_logger().warning(f'not acting: {reason}', throttle_duration_sec=1.0)
+        self._last_reason = kind
