@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from nh_sim.integrators import INTEGRATORS
+from nh_sim.integrators import rk4_step
 from nh_sim.models.base import Model
 
 
@@ -25,13 +25,13 @@ class FleetSimulation:
         self.mode = mode
         self.dt = float(dt)
         self.model = model
-        self._step = INTEGRATORS['rk4']
         initial = np.atleast_2d(np.asarray(initial_states, dtype=float))
         self.count = initial.shape[0]
         self.steps = 0
         self.commands = np.zeros((len(model.command_names(mode)), self.count))
         self.states = np.zeros((len(model.state_names), self.count))
         self.faults = [None] * self.count
+        self._frozen = np.zeros(self.count, dtype=bool)
         for i, state in enumerate(initial):
             self.reset(i, state)
 
@@ -49,18 +49,18 @@ class FleetSimulation:
             raise ValueError(reason)
         self.states[:, i] = self.model.constrain(self.mode, 0.0, state, self.commands[:, i])
         self.faults[i] = None
+        self._frozen[i] = False
 
     def step(self) -> None:
         """One RK4 step of every vehicle (faulted ones stay frozen)."""
         field = self.model.vector_field(self.mode)  # the model may have been swapped
-        new = self._step(field, 0.0, self.states, self.commands, self.dt)
+        new = rk4_step(field, 0.0, self.states, self.commands, self.dt)
         new = self.model.constrain(self.mode, 0.0, new, self.commands)
-        finite = np.all(np.isfinite(new), axis=0)
-        for i in np.flatnonzero(~finite):
-            if self.faults[i] is None:
-                self.faults[i] = f'non-finite state at t={self.time:.6f} s; vehicle frozen'
-        frozen = ~finite | np.array([f is not None for f in self.faults])
-        self.states = np.where(frozen, self.states, new)
+        newly_frozen = ~np.all(np.isfinite(new), axis=0) & ~self._frozen
+        for i in np.flatnonzero(newly_frozen):
+            self.faults[i] = f'non-finite state at t={self.time:.6f} s; vehicle frozen'
+        self._frozen |= newly_frozen
+        self.states = np.where(self._frozen, self.states, new)
         self.steps += 1
 
     def applied_efforts(self, i: int) -> tuple[float, ...]:

@@ -32,5 +32,3 @@ def rk4_step_floats(f, t: float, x: list, u, dt: float) -> list:
     sixth = dt / 6.0
     return [a + sixth * (b + 2.0 * (c + d) + e) for a, b, c, d, e in zip(x, k1, k2, k3, k4)]
 
-
-INTEGRATORS = {'rk4': rk4_step}

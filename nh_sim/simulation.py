@@ -11,8 +11,10 @@ import math
 import numpy as np
 
 from nh_sim.discrete_mechanics import DiscreteLagrangeDalembert, LagrangianForm
-from nh_sim.integrators import INTEGRATORS, rk4_step_floats
+from nh_sim.integrators import rk4_step_floats
 from nh_sim.models.base import Model
+
+INTEGRATORS = ('rk4', 'dla')  # dla: models with a LagrangianForm, dynamic mode
 
 
 class Simulation:
@@ -29,7 +31,7 @@ class Simulation:
         if integrator == 'dla' and not (isinstance(model, LagrangianForm) and mode == 'dynamic'):
             raise ValueError(f'the dla integrator needs the dynamic mode of a model with a '
                              f'Lagrangian form; {type(model).__name__} in {mode} mode has none')
-        if integrator not in INTEGRATORS and integrator != 'dla':
+        if integrator not in INTEGRATORS:
             raise ValueError(f'unknown integrator {integrator!r}')
         self.steps = 0
         self.model = model
@@ -74,7 +76,7 @@ class Simulation:
 
     def step(self) -> None:
         """Advance one step of ``dt``; a fault freezes the state, time goes on."""
-        t = (self.steps - self._reset_step) * self.dt
+        t = self.mode_time
         self.steps += 1
         if self.fault is not None:
             return

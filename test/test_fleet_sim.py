@@ -72,3 +72,20 @@ def test_each_vehicle_has_its_own_topics_state_and_commands(fleet, probe):
     probe.call(Empty, f'{NS}/fleet_sim/reset', Empty.Request())
     position = probe.wait_messages(f'{NS}/b/odom', 2)[-1].pose.pose.position
     assert (position.x, position.y) == pytest.approx((1.0, 2.0), abs=0.05)
+
+
+def test_a_vehicle_turning_non_finite_is_frozen_and_the_others_go_on():
+    fleet = FleetSimulation(VerticalDisk(), 'dynamic', 1e-3, np.zeros((3, 6)))
+    fleet.commands[:, 1] = [math.inf, 0.0]
+    fleet.commands[:, 2] = [0.0, 0.01]
+    fleet.step()
+    frozen = fleet.state(1).copy()
+    for _ in range(10):
+        fleet.step()
+    assert fleet.faults[1] is not None and fleet.faults[0] is None and fleet.faults[2] is None
+    assert np.array_equal(fleet.state(1), frozen) and fleet.state(2)[5] > 0
+    fleet.reset(1, np.zeros(6))
+    assert fleet.faults[1] is None
+    fleet.commands[:, 1] = [0.0, 0.01]
+    fleet.step()
+    assert fleet.state(1)[5] > 0

@@ -20,7 +20,7 @@ A model class declares:
 
 and implements ``rhs(x, u)`` (dynamic mode), ``kinematic(x, v)`` and
 ``kinematic_state(x, v)`` (kinematic mode), ``energy(x)`` and ``outputs(x)``.
-The simulator reaches a mode only through ``vector_field``, ``command_names``,
+The simulator reaches a mode only through ``rate_field``, ``command_names``,
 ``constrain``, ``fault`` and ``applied_efforts``, so a model with a mode of its
 own (the roller racer's prescribed gait) overrides those.
 """

@@ -57,16 +57,6 @@ def efforts_to_input(data: Sequence[float], joints: Sequence[str]):
     return efforts, None
 
 
-def odometry(outputs: Outputs, stamp: Time, frame_id: str, child_frame_id: str,
-             pose_covariance_diagonal: Sequence[float],
-             twist_covariance_diagonal: Sequence[float]) -> Odometry:
-    """``nav_msgs/Odometry``: pose in ``frame_id``, twist in ``child_frame_id`` (REP-105)."""
-    msg = odometry_template(frame_id, child_frame_id, pose_covariance_diagonal,
-                            twist_covariance_diagonal)
-    fill_odometry(msg, outputs, stamp)
-    return msg
-
-
 def odometry_template(frame_id: str, child_frame_id: str,
                       pose_covariance_diagonal: Sequence[float],
                       twist_covariance_diagonal: Sequence[float]) -> Odometry:

@@ -27,8 +27,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty
 
-from nh_sim.integrators import INTEGRATORS
-from nh_sim.simulation import Simulation
+from nh_sim.simulation import INTEGRATORS, Simulation
 from nh_sim.models.base import Model
 from nh_sim.nodes import msgs
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, refusal
@@ -49,7 +48,7 @@ def common_specs(model: type[Model]) -> list[Spec]:
         Spec('dt', 0.001, 'integration step (s)', 1e-6, 0.1, read_only=True),
         Spec('integrator', 'rk4', 'fixed-step integrator: rk4, or dla (discrete '
              'Lagrange-d\'Alembert, dynamic mode of the disk and the sleigh)', read_only=True,
-             choices=tuple(INTEGRATORS) + ('dla',)),
+             choices=INTEGRATORS),
         Spec('publish_rate', 50.0, 'odom/joint_states rate in simulation time (Hz)',
              0.1, 10000.0, read_only=True),
         Spec('real_time_factor', 1.0, 'simulation time per wall time; 0 runs as fast '
