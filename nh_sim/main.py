@@ -111,6 +111,12 @@ rigid_body_sim = simulator(GeneralisedRigidBody, 'rigid_body_sim')
 rattleback_sim = chosen_simulator('rattleback_sim')  # shape: ellipsoid | paraboloid
 
 
+def gait_planner(args=None) -> int:
+    """Run the roller racer's gait planner node (gait_planner)."""
+    from nh_sim.nodes.gait_planner_node import GaitPlannerNode
+    return run_node('gait_planner', GaitPlannerNode, args)
+
+
 def planner(args=None) -> int:
     """Run the Heisenberg steering planner node (planner)."""
     from nh_sim.nodes.planner_node import PlannerNode

@@ -267,6 +267,8 @@ class HandRollerRacer(Model):
                           'A: handlebar gait amplitude in shape mode (rad)'),
         PhysicalParameter('gait_frequency', 2.0, 0.0, 1e3,
                           'Omega: handlebar gait frequency in shape mode (rad/s)'),
+        PhysicalParameter('gait_offset', 0.0, -math.pi, math.pi,
+                          'phi0: handlebar gait offset in shape mode (rad)'),
     )
     state_names = ('x', 'y', 'theta', 'phi', 'v', 'phi_dot')
     input_names = ('handlebar',)
@@ -282,9 +284,8 @@ class HandRollerRacer(Model):
             return (f'phi_limit {limit} reaches too close to the jack-knife angle '
                     f'{jack_knife:.4f} rad of d1 = {d1}, d2 = {d2} (c = d1 cos phi + d2 '
                     f'must stay >= {MIN_JOINT_ARM_FRACTION} (d1 + d2))')
-        if values['gait_amplitude'] > limit:
-            return (f"gait_amplitude {values['gait_amplitude']} exceeds "
-                    f'phi_limit {limit}')
+        if values['gait_amplitude'] + abs(values['gait_offset']) > limit:
+            return f"gait_amplitude {values['gait_amplitude']} + |gait_offset| exceeds phi_limit"
         return None
 
     # --- the reduced equations ----------------------------------------------
@@ -327,9 +328,10 @@ class HandRollerRacer(Model):
     # --- shape mode: the handlebar follows the gait ----------------------------
 
     def gait(self, t):
-        """φ, φ', φ'' of the gait A sin(Ω t)."""
+        """φ, φ', φ'' of the gait φ0 + A sin(Ω t)."""
         a, w = self.gait_amplitude, self.gait_frequency
-        return a * sine(w * t), a * w * cosine(w * t), -a * w**2 * sine(w * t)
+        return (self.gait_offset + a * sine(w * t), a * w * cosine(w * t),
+                -a * w**2 * sine(w * t))
 
     def shape_rhs(self, t, x):
         return np.array(self.shape_rates(t, x))

@@ -49,7 +49,8 @@ def racer_case(rng):
         params = dict(mass=rng.uniform(0.5, 3), inertia_body1=rng.uniform(0.01, 0.5),
                       inertia_body2=rng.uniform(0.01, 0.5), d1=rng.uniform(0.1, 1),
                       d2=rng.uniform(0.1, 1), phi_limit=1.0, wheel_damping=rng.uniform(0, 0.5),
-                      gait_amplitude=rng.uniform(0, 1), gait_frequency=rng.uniform(0, 5))
+                      gait_amplitude=rng.uniform(0, 0.6), gait_frequency=rng.uniform(0, 5),
+                      gait_offset=rng.uniform(-0.4, 0.4))
         try:
             RollerRacer(**params)
         except ValueError:

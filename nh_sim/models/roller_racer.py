@@ -35,7 +35,9 @@ singular configuration. The stop is a plastic impact: φ' is set to 0 and the
 momentum conjugate to v is conserved, v⁺ = v⁻ + (Mt12/Mt11) φ'⁻.
 
 Modes: ``dynamic`` (effort_cmd = [u_phi]) and ``shape``, in which the handlebar
-follows the gait φ(t) = A sin(Ω t) and the torque it takes is reported.
+follows the gait φ(t) = φ0 + A sin(Ω t) and the torque it takes is reported. The
+gait's cycle-mean velocities are derived in :mod:`nh_sim.control.gait`, which steers
+the dynamic mode by choosing the gait.
 """
 
 from __future__ import annotations
@@ -68,6 +70,8 @@ class RollerRacer(DeclaredModel):
                           'A: handlebar gait amplitude in shape mode (rad)'),
         PhysicalParameter('gait_frequency', 2.0, 0.0, 1e3,
                           'Omega: handlebar gait frequency in shape mode (rad/s)'),
+        PhysicalParameter('gait_offset', 0.0, -math.pi, math.pi,
+                          'phi0: handlebar gait offset in shape mode (rad); it turns the racer'),
     )
     state_names = ROLLER_RACER.state_names
     input_names = ROLLER_RACER.input_names
@@ -83,17 +87,19 @@ class RollerRacer(DeclaredModel):
             return (f'phi_limit {limit} reaches too close to the jack-knife angle '
                     f'{jack_knife:.4f} rad of d1 = {d1}, d2 = {d2} (c = d1 cos phi + d2 '
                     f'must stay >= {MIN_JOINT_ARM_FRACTION} (d1 + d2))')
-        if values['gait_amplitude'] > limit:
-            return (f"gait_amplitude {values['gait_amplitude']} exceeds "
+        reach = values['gait_amplitude'] + abs(values['gait_offset'])
+        if reach > limit:
+            return (f"gait_amplitude + |gait_offset| = {reach} exceeds "
                     f'phi_limit {limit}')
         return None
 
     # --- shape mode: the handlebar follows the gait ----------------------------
 
     def gait(self, t):
-        """φ, φ', φ'' of the gait A sin(Ω t)."""
+        """φ, φ', φ'' of the gait φ0 + A sin(Ω t)."""
         a, w = self.gait_amplitude, self.gait_frequency
-        return a * sine(w * t), a * w * cosine(w * t), -a * w**2 * sine(w * t)
+        return (self.gait_offset + a * sine(w * t), a * w * cosine(w * t),
+                -a * w**2 * sine(w * t))
 
     def shape_rhs(self, t, x):
         return np.array(self.shape_rates(t, x))
@@ -104,19 +110,26 @@ class RollerRacer(DeclaredModel):
         return (x[0], x[1], x[2], phi, x[4], phi_dot), phi_ddot
 
     def shape_rates(self, t, x):
-        """Body 1 driven by the prescribed handlebar motion: row 1 of Mr s' = b."""
-        state, phi_ddot = self._on_gait(t, x)
+        """Body 1 driven by the gait (:meth:`driven_rates`)."""
+        return self.driven_rates(*self._on_gait(t, x))
+
+    def gait_torque(self, t, x):
+        """The handlebar torque u the gait takes at time t (:meth:`handlebar_torque`)."""
+        return self.handlebar_torque(*self._on_gait(t, x))
+
+    def driven_rates(self, state, phi_ddot):
+        """The rates of ``state`` with the handlebar's acceleration prescribed as
+        ``phi_ddot``: v' from row 1 of Mr s' = b, which holds no torque."""
         ((m11, m12), _), (b1, _) = self.reduced_equations(state, NO_TORQUE)
         v_dot = (b1 - m12 * phi_ddot) / m11
         rates = self._equations.rates(state, NO_TORQUE)
         return rates[0], rates[1], rates[2], state[5], v_dot, phi_ddot
 
-    def gait_torque(self, t, x):
-        """The handlebar torque u the gait takes at time t: row 2 solved for u (b2 holds
-        u with coefficient 1)."""
-        state, phi_ddot = self._on_gait(t, x)
-        (_, (m21, m22)), (_, free) = self.reduced_equations(state, NO_TORQUE)
-        return m21 * self.shape_rates(t, x)[4] + m22 * phi_ddot - free
+    def handlebar_torque(self, state, phi_ddot):
+        """The handlebar torque u that gives φ'' = ``phi_ddot`` at ``state`` (computed
+        torque): row 2 of Mr s' = b solved for u (b2 holds u with coefficient 1)."""
+        ((m11, m12), (m21, m22)), (b1, free) = self.reduced_equations(state, NO_TORQUE)
+        return m21 * (b1 - m12 * phi_ddot) / m11 + m22 * phi_ddot - free
 
     # --- the Model hooks -----------------------------------------------------
 

@@ -98,3 +98,21 @@ def _diagonal_covariance(diagonal: Sequence[float]) -> np.ndarray:
     covariance = np.zeros(36)
     covariance[::7] = diagonal
     return covariance
+
+
+def stamp_ns(msg) -> int:
+    """The header stamp of ``msg`` in integer nanoseconds."""
+    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def joint_values(msg: JointState, names) -> tuple[list | None, str | None]:
+    """([(position, velocity) of each joint in ``names``], None) or (None, why not)."""
+    if not len(msg.position) == len(msg.velocity) == len(msg.name):
+        return None, (f'joint_states needs one position and one velocity per name '
+                      f'({len(msg.name)} names, {len(msg.position)} positions, '
+                      f'{len(msg.velocity)} velocities)')
+    joints = dict(zip(msg.name, zip(msg.position, msg.velocity)))
+    missing = [name for name in names if name not in joints]
+    if missing:
+        return None, f'joint_states lacks the joint(s) {missing} of the plant'
+    return [joints[name] for name in names], None

@@ -44,6 +44,7 @@ from nh_sim.control import energy_shaping as shaping
 from nh_sim.control.closed_loop import feedback
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
+from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
 from nh_sim.nodes.sim_node import QOS
@@ -121,23 +122,6 @@ def make_law(model, values):
     except shaping.GainError as error:
         raise shaping.GainError(GAIN_PARAMETERS.get(error.name, error.name),
                                 str(error)) from None
-
-
-def stamp_ns(msg) -> int:
-    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-
-
-def joint_values(msg: JointState, names) -> tuple[list | None, str | None]:
-    """([(position, velocity) of each joint in ``names``], None) or (None, why not)."""
-    if not len(msg.position) == len(msg.velocity) == len(msg.name):
-        return None, (f'joint_states needs one position and one velocity per name '
-                      f'({len(msg.name)} names, {len(msg.position)} positions, '
-                      f'{len(msg.velocity)} velocities)')
-    joints = dict(zip(msg.name, zip(msg.position, msg.velocity)))
-    missing = [name for name in names if name not in joints]
-    if missing:
-        return None, f'joint_states lacks the joint(s) {missing} of the plant'
-    return [joints[name] for name in names], None
 
 
 class StabiliserNode(GuardedNode):

@@ -1,0 +1,200 @@
+"""Gait planner node: brings the roller racer (``roller_racer_sim`` in dynamic mode) to a
+goal position by choosing its handlebar gait (Bloch §1.11; :mod:`nh_sim.control.gait`).
+
+Subscribes ``odom`` (pose and forward speed of body 1), ``joint_states`` (joint
+``handlebar``: φ, φ') and ``goal_pose`` (its position; the racer's heading at rest is not
+steered, the orientation is ignored); publishes ``effort_cmd`` = [u_phi]. Event-driven
+like the other controllers: once ``odom`` and ``joint_states`` of one stamp have both
+come, that stamp is answered once while a goal is active (a repeated stamp is not,
+unless nobody heard the answer), computed with the stamp as "now"; an older stamp is a
+new run. The node's clock is not used for control, so it works with or without
+``use_sim_time``, /clock and lock-step. The plant's physical parameters have the
+simulator's names and defaults (shipped: config/gait_planner.yaml beside
+config/roller_racer_gait.yaml, both with wheel_damping 0.1); settings and plant can be
+changed at run time.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock, ClockType
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+
+from nh_sim.control.gait import GaitSettings, GaitSteering
+from nh_sim.models import RollerRacer
+from nh_sim.nodes import msgs
+from nh_sim.nodes.msgs import joint_values, stamp_ns
+from nh_sim.nodes.guarded import GuardedNode
+from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
+from nh_sim.nodes.planner_node import NEWEST, pose_problem, yaw_of
+from nh_sim.nodes.sim_node import QOS
+
+DEFAULTS = GaitSettings()
+DIAGNOSTICS_PERIOD = 1.0  # s of steady wall time
+SPEED_BOUND = 1e3  # m/s: odometry beyond is refused
+RATE_BOUND = 1e4  # rad/s: handlebar rates beyond are refused
+SHAPE_MODE_ONLY = {'gait_amplitude', 'gait_frequency', 'gait_offset'}  # the simulator's own
+
+SPECS = [
+    Spec('gait_frequency', DEFAULTS.gait_frequency, 'Omega of the gait (rad/s)', 0.1, 50.0),
+    Spec('max_gait_frequency', DEFAULTS.max_gait_frequency,
+         'Omega is raised up to this when max_amplitude is not enough (rad/s)', 0.1, 50.0),
+    Spec('max_amplitude', DEFAULTS.max_amplitude, 'largest gait amplitude (rad)', 0.01, 3.0),
+    Spec('max_speed', DEFAULTS.max_speed, 'cycle-end speed aimed at (m/s)', 1e-3, 10.0),
+    Spec('goal_tolerance', DEFAULTS.goal_tolerance, 'arrival tolerance of body 1 (m)',
+         1e-4, 10.0),
+    Spec('handlebar_bandwidth', DEFAULTS.handlebar_bandwidth,
+         'natural frequency of the handlebar tracking loop (rad/s, critically damped)',
+         0.1, 1000.0),
+    Spec('max_effort', DEFAULTS.max_effort, 'saturation of the handlebar torque (N m)',
+         0.0, 1e6),
+    Spec('max_attempts', DEFAULTS.max_attempts, 'roll-outs that stop outside goal_tolerance '
+         'before giving up', 1, 1000),
+    Spec('odom_frame_id', 'odom', 'the frame goals must be given in', read_only=True),
+]
+PLANT_SPECS = [s for s in physical_specs(RollerRacer) if s.name not in SHAPE_MODE_ONLY]
+SETTINGS = [f.name for f in dataclasses.fields(GaitSettings)]
+
+
+class GaitPlannerNode(GuardedNode):
+
+    def __init__(self, node_name: str = 'gait_planner', **kwargs) -> None:
+        super().__init__(node_name, **kwargs)
+        self._specs = SPECS + PLANT_SPECS
+        self._p = declare(self, self._specs)
+        made = self._make(self._p)
+        if isinstance(made, str):
+            raise ParameterError(made.split()[0].strip("'"), made)
+        self._steering = GaitSteering(*made)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self._latest = {}  # topic -> (stamp ns, message)
+        self._last_stamp = 0
+        self._rejected_goals = 0
+        self._ignored = 0
+        self._reported_state = None
+        self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
+        self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
+        for topic, kind in (('odom', Odometry), ('joint_states', JointState)):
+            # only the newest waits: a planner that falls behind (a cycle's choice takes tens
+            # of ms) answers the newest measurement, not a backlog
+            self.create_subscription(kind, topic,
+                                     lambda msg, topic=topic: self._on_measurement(topic, msg),
+                                     NEWEST)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, QOS)
+        self.create_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    # --- parameters ---------------------------------------------------------------
+
+    def _make(self, values):
+        """(plant, settings) of ``values``, or (a str) why not."""
+        try:
+            plant = RollerRacer(**{s.name: values[s.name] for s in PLANT_SPECS})
+        except ValueError as error:
+            return str(error)
+        if values['max_gait_frequency'] < values['gait_frequency']:
+            return "max_gait_frequency: must be >= gait_frequency"
+        return plant, GaitSettings(**{name: values[name] for name in SETTINGS})
+
+    def _on_set_parameters(self, parameters) -> SetParametersResult:
+        reason = refusal(self._specs, parameters)
+        if reason is None:
+            values = self._p | {p.name: p.value for p in parameters}
+            made = self._make(values)
+            if isinstance(made, str):
+                reason = made
+            else:
+                self._p = values
+                self._steering.settings, self._steering.model = made[1], made[0]
+        return SetParametersResult(successful=reason is None, reason=reason or '')
+
+    # --- inputs ---------------------------------------------------------------------
+
+    def _ignore(self, why: str) -> None:
+        self._ignored += 1
+        self.get_logger().warning(f'ignored measurement: {why}', throttle_duration_sec=1.0)
+
+    def _on_measurement(self, topic: str, msg) -> None:
+        stamp = stamp_ns(msg)
+        self._latest[topic] = (stamp, msg)
+        partner = self._latest.get('joint_states' if topic == 'odom' else 'odom')
+        if partner is None or partner[0] != stamp:
+            return  # the partner of this stamp is still to come
+        odom, joints = self._latest['odom'][1], self._latest['joint_states'][1]
+        position, twist = odom.pose.pose.position, odom.twist.twist
+        yaw = yaw_of(odom.pose.pose.orientation)
+        problem = pose_problem(position.x, position.y, yaw)
+        values, reason = joint_values(joints, RollerRacer.joint_names)
+        problem = problem or reason
+        if problem is None:
+            (phi, phi_dot), = values
+            state = [position.x, position.y, yaw, phi, twist.linear.x, phi_dot]
+            problem = self._steering.model.state_problem(np.array(state)) or (
+                None if abs(state[4]) <= SPEED_BOUND and abs(phi_dot) <= RATE_BOUND
+                and abs(phi) <= math.pi else
+                f'implausible v {state[4]:.3g} m/s, handlebar {phi:.3g} rad, {phi_dot:.3g} rad/s')
+        if problem is not None:
+            self._ignore(problem)
+            return
+        self._last_stamp = stamp
+        effort = self._steering.on_measurement(stamp * 1e-9, state,
+                                               self._pub.get_subscription_count() > 0)
+        if effort is not None:
+            self._pub.publish(Float64MultiArray(data=[float(effort)]))
+        if self._steering.state != self._reported_state:
+            self._publish_diagnostics()
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        position = msg.pose.position
+        problem = pose_problem(position.x, position.y, 0.0)
+        if problem is None and msg.header.frame_id != self._p['odom_frame_id']:
+            problem = (f"frame '{msg.header.frame_id}': goals must be in "
+                       f"'{self._p['odom_frame_id']}'")
+        problem = problem or self._steering.set_goal((position.x, position.y))
+        if problem is not None:
+            self._rejected_goals += 1
+            self.get_logger().warning(f'rejected goal_pose: {problem}')
+        else:
+            self.get_logger().info(f'goal ({position.x:.4g}, {position.y:.4g})')
+        self._publish_diagnostics()
+
+    # --- diagnostics -------------------------------------------------------------------
+
+    def _publish_diagnostics(self) -> None:
+        s = self._steering
+        self._reported_state = s.state
+        level = DiagnosticStatus.WARN if s.state in ('failed', 'refused') else DiagnosticStatus.OK
+        status = DiagnosticStatus(name=f'{self.get_fully_qualified_name()}: gait_planner',
+                                  level=level, message=s.state, hardware_id='roller_racer')
+        gait = s.reference.gait if s.reference is not None else None
+        values = {
+            'state': s.state,
+            'reason': s.reason,
+            'goal': '' if s.goal is None else f'{s.goal[0]:.9g} {s.goal[1]:.9g}',
+            'gait_amplitude': '' if gait is None else f'{gait.amplitude:.6g}',
+            'gait_frequency': '' if gait is None else f'{gait.frequency:.6g}',
+            'gait_offset': '' if gait is None else f'{gait.offset:.6g}',
+            'predicted_stop_beyond_goal': f'{s.predicted_stop:.6g}',
+            'cycles': str(s.cycles),
+            'attempts': str(s.attempts),
+            'peak_effort': f'{s.peak_effort:.9g}',
+            'effort_integral': f'{s.effort_integral:.9g}',
+            'max_offset': f'{s.max_offset:.6g}',
+            'direction_of_travel': 'forward' if s.direction > 0 else 'backward',
+            'rejected_goals': str(self._rejected_goals),
+            'ignored_measurements': str(self._ignored),
+            'callback_exceptions': str(self.callback_exception_count),
+        }
+        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        array = DiagnosticArray(status=[status])
+        array.header.stamp = msgs.time_msg(self._last_stamp * 1e-9)
+        self._diagnostics_pub.publish(array)
