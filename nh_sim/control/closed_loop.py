@@ -1,4 +1,5 @@
-"""Sampled-data closed loops without ROS: a law acting every ``period`` on a Simulation.
+"""Sampled-data closed loops without ROS: a law (or a steering) acting every ``period`` on a
+Simulation.
 
 What the stabiliser node does over topics, minus the transport: the effort is
 computed from the state at the sampling instant by :func:`feedback` (the node's
@@ -61,3 +62,25 @@ def run_closed_loop(model, law, x0, duration: float, dt: float = 1e-3, period: f
     efforts = np.array(efforts)
     return (np.array(times), np.array(states),
             efforts[:, 0] if efforts.shape[1] == 1 else efforts)
+
+
+def run_steered(model, steering, duration: float, x0=None, dt: float = 1e-3,
+                period: float = 0.02, every: int = 20):
+    """(times, states, efforts) of ``model`` in dynamic mode answering to ``steering``
+    every ``period`` as a controller node answers a simulator's measurements: its
+    ``on_measurement(stamp, state)`` gives the effort (one input) or None (the effort is
+    held); the gait planner's :class:`~nh_sim.control.gait.GaitSteering`."""
+    sim = Simulation(model, 'dynamic', dt, x0)
+    hold = max(1, round(period / dt))
+    times, states, efforts = [], [], []
+    for k in range(int(round(duration / dt))):
+        if k % hold == 0:
+            effort = steering.on_measurement(sim.time, sim.state)
+            if effort is not None:
+                sim.command = np.zeros(len(model.input_names)) + effort
+        if k % every == 0:
+            times.append(sim.time)
+            states.append(sim.state.copy())
+            efforts.append(float(sim.command[0]))
+        sim.step()
+    return np.array(times), np.array(states), np.array(efforts)

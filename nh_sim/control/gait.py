@@ -30,12 +30,14 @@ The cycle mean at order a² is the averaged speed equation
 
     V' = −λ0 V + a² [(β0 − γ0') Ω²/2 + α0 Ω A1/2 − λ0' B1/2 − λ0'' V/4] + O(a⁴),   (G1)
 
-and, d2 φ'/c being a derivative too, the mean turn rate is
+and, d2 φ'/c being a derivative too, with σ = sin φ / c the mean turn rate is
 
-    ⟨θ'⟩ = V sin φ0 / c0 + O(a²):                                               (G2)
+    ⟨θ'⟩ = V σ0 + a² [σ0' B1/2 + σ0'' V/4] + O(a⁴):                              (G2)
 
 the offset steers like a fixed handlebar, body 1's path has curvature
-κ(φ0) = sin φ0 / (d1 cos φ0 + d2). At φ0 = 0 (α0 = β0 = γ0 = η0 = λ0' = 0,
+κ(φ0) = sin φ0 / (d1 cos φ0 + d2), and the oscillation about an offset turns the racer
+besides (B1 holds −γ0 Ω², which is not proportional to V: at small amplitude, where
+V ∝ a², that turn is as large as the first). At φ0 = 0 (α0 = β0 = γ0 = η0 = λ0' = 0,
 γ0' = −(I2 d1 − I1 d2)/(m (d1 + d2)²), λ0 = 2b/m) the steady speed is
 
     V* = (I2 d1 − I1 d2) a² Ω² / (4 b (d1 + d2)²) + O(a⁴):                        (G3)
@@ -58,7 +60,7 @@ from the measured state:
 
 * the offset (:meth:`GaitSteering.aim`): moving the handlebar to φ0 turns body 1 at
   once by −∫ d2/c dφ (θ' = v sin φ/c − d2 φ'/c: the reaction, whatever the speed), then
-  (G2) bends its path at κ(φ0); the offset chosen is the one whose path passes nearest
+  (G2) bends its path at κ(φ0) (its leading term: the racer is steered at speed); the offset chosen is the one whose path passes nearest
   the goal. (At close range the reaction outweighs the turn it buys, so aiming at an arc
   through the goal — pure pursuit — would swing the handlebar from stop to stop.)
 * the amplitude (and, above ``max_amplitude``, the frequency): the cycle map's end speed
@@ -190,7 +192,7 @@ class Cycle:
     def steady_speed(self) -> float:
         """The cycle-mean speed of the periodic regime (v(T) = v0), nan without drag."""
         psi, phi = self.end_speed
-        return self.speed(psi / (1.0 - phi)) if phi < 1.0 else math.nan
+        return self.speed(psi / (1.0 - phi)) if phi < 1.0 - 1e-9 else math.nan
 
 
 def cycle_of(model: RollerRacer, reference, steps: int = CYCLE_STEPS) -> Cycle:
