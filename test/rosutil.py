@@ -165,10 +165,10 @@ def stamp_seconds(msg) -> float:
     return msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
 
 
-def shipped_parameters(executable: str) -> dict:
-    """The ``ros__parameters`` of config/<executable>.yaml, whose one key is the
+def shipped_parameters(executable: str, file: str | None = None) -> dict:
+    """The ``ros__parameters`` of config/<file or executable>.yaml, whose one key is the
     wildcard ``/**/<executable>`` (the file applies in any namespace)."""
     import yaml
-    document = yaml.safe_load((REPO / 'config' / f'{executable}.yaml').read_text())
+    document = yaml.safe_load((REPO / 'config' / f'{file or executable}.yaml').read_text())
     assert list(document) == [f'/**/{executable}'], list(document)
     return document[f'/**/{executable}']['ros__parameters']

@@ -35,18 +35,35 @@ def test_every_simulator_is_a_console_script():
     assert set(SIMULATORS) <= scripts
 
 
-@pytest.mark.parametrize('executable', ['planner', 'stabiliser'])
+@pytest.mark.parametrize('executable', ['planner', 'stabiliser', 'gait_planner'])
 def test_controller_configs_name_declared_parameters(executable):
     from nh_sim.models import CartPendulum
-    from nh_sim.nodes import planner_node, stabiliser_node
-    specs = {'planner': planner_node.SPECS, 'stabiliser': stabiliser_node.SPECS}[executable]
+    from nh_sim.nodes import gait_planner_node, planner_node, stabiliser_node
+    specs = {'planner': planner_node.SPECS, 'stabiliser': stabiliser_node.SPECS,
+             'gait_planner': gait_planner_node.SPECS + gait_planner_node.PLANT_SPECS}[executable]
     values = shipped_parameters(executable)
-    known = {s.name: s for s in specs} | {p.name: None for p in CartPendulum.parameters}
+    known = {s.name: s for s in specs} | {p.name: None for p in CartPendulum.parameters
+                                          if executable != 'gait_planner'}
     assert set(values) - {'use_sim_time'} <= set(known)
     for name, value in values.items():
         spec = known.get(name)
         if spec is not None:
             assert type(value) is type(spec.default) and spec.problem(value) is None, name
+
+
+def test_the_gait_pair_configs_describe_one_plant():
+    """config/roller_racer_gait.yaml (the simulator) and config/gait_planner.yaml."""
+    from nh_sim.models import RollerRacer
+    from nh_sim.nodes.gait_planner_node import PLANT_SPECS
+    sim = shipped_parameters('roller_racer_sim', 'roller_racer_gait')
+    planner = shipped_parameters('gait_planner')
+    specs = {spec.name: spec for spec in common_specs(RollerRacer)}
+    assert set(sim) <= set(specs) and sim['mode'] == 'dynamic'
+    assert all(type(v) is type(specs[k].default) and specs[k].problem(v) is None
+               for k, v in sim.items())
+    assert {s.name: sim[s.name] for s in PLANT_SPECS} == {
+        s.name: planner[s.name] for s in PLANT_SPECS}
+    assert sim['wheel_damping'] > 0
 
 
 def test_fleet_config_names_declared_parameters():

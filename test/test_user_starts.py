@@ -14,7 +14,7 @@ from nh_sim.main import SIMULATORS
 from rosutil import REPO, NodeProcess, diagnostics_of
 
 EXECUTABLES = sorted(SIMULATORS) + ['fleet_sim', 'planner', 'stabiliser', 'recorder',
-                                    'declared_sim']
+                                    'declared_sim', 'gait_planner']
 REQUIRED = {'declared_sim': ['-p', 'system_file:=vertical_disk.yaml']}  # no default system
 WAYS = {
     'no flags': lambda executable: [],
