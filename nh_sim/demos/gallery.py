@@ -25,6 +25,9 @@ doc/manakov_integrals.png       the rigid body on SO(4): M moves, the Manakov in
 doc/effort_planner.png          the planner in effort mode: the disk and the sleigh in
                                 dynamic mode driven to (1.0, 0.5, 0.6) by computed torque
                                 on the Heisenberg plan, beside the plan; their efforts over time
+doc/gait_planner.png            the gait planner: the roller racer (wheel_damping 0.1) from
+                                rest to (1.0, 0.3) and two other goals, the gait chosen each
+                                cycle (offset, amplitude, frequency), the handlebar and speed
 doc/rattleback_reversal.png     the Kane-Levinson rattleback: the spin of -5 rad/s reverses
                                 (the yaw rate changes sign), +5 rad/s not within 15 s; the energy
                                 stays flat
@@ -37,7 +40,8 @@ from pathlib import Path
 
 import numpy as np
 
-from nh_sim.control.closed_loop import run_closed_loop
+from nh_sim.control.closed_loop import run_closed_loop, run_steered
+from nh_sim.control.gait import GaitSteering
 from nh_sim.control.steering import Settings, plan_vehicle
 from nh_sim.control.tracking import PLANTS, drive_to_goal
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
@@ -281,6 +285,53 @@ def effort_planner_figure(plt, out: Path) -> None:
     saved(plt, figure, out / 'effort_planner.png')
 
 
+class Chosen:
+    """A steering whose chosen cycles are kept: (start, gait, state) each."""
+
+    def __init__(self, steering) -> None:
+        self.steering, self.cycles = steering, []
+
+    def on_measurement(self, stamp, state):
+        effort = self.steering.on_measurement(stamp, state)
+        ref = self.steering.reference
+        if ref is not None and (not self.cycles or self.cycles[-1][0] != ref.start):
+            self.cycles.append((ref.start, ref.gait, self.steering.state))
+        return effort
+
+
+def gait_planner_figure(plt, out: Path) -> None:
+    racer = RollerRacer(wheel_damping=0.1)
+    figure, axes = plt.subplots(2, 2, figsize=(11, 7))
+    path_axes, gait_axes, handlebar_axes, speed_axes = axes.ravel()
+    for colour, goal in zip(('C0', 'C1', 'C2'), ((1.0, 0.3), (2.0, 0.5), (1.5, -0.5))):
+        steering = GaitSteering(racer)
+        steering.set_goal(goal)
+        chosen = Chosen(steering)
+        times, states, _ = run_steered(racer, chosen, 60.0)
+        miss = np.hypot(*(states[-1, :2] - goal))
+        label = f'goal {goal}: {steering.state}, {1e3 * miss:.1f} mm off'
+        path_axes.plot(states[:, 0], states[:, 1], color=colour, label=label)
+        path_axes.plot(*goal, '*', color=colour, markersize=10)
+        starts = np.array([c[0] for c in chosen.cycles])
+        gait_axes.step(starts, [c[1].offset for c in chosen.cycles], where='post',
+                       color=colour, label=f'{goal} offset')
+        gait_axes.step(starts, [c[1].amplitude for c in chosen.cycles], ':', where='post',
+                       color=colour, label=f'{goal} amplitude')
+        handlebar_axes.plot(times, states[:, 3], color=colour, linewidth=0.8)
+        speed_axes.plot(times, states[:, 4], color=colour)
+        if goal == (1.0, 0.3):
+            gait_axes.step(starts, [c[1].frequency / 10 for c in chosen.cycles], '--',
+                           where='post', color='0.4', label=f'{goal} frequency / 10 (rad/s)')
+    path_axes.set_aspect('equal')
+    labelled(path_axes, 'x (m)', 'y (m)', 'Roller racer steered by its gait, from rest',
+             legend=True)
+    labelled(gait_axes, 't (s)', 'rad', 'The gait chosen each cycle')
+    gait_axes.legend(fontsize=7, loc='upper right')
+    labelled(handlebar_axes, 't (s)', 'handlebar phi (rad)')
+    labelled(speed_axes, 't (s)', 'forward speed v (m/s)', 'Coasting on drag to the goal')
+    saved(plt, figure, out / 'gait_planner.png')
+
+
 def rattleback_figure(plt, out: Path) -> None:
     rattleback = Rattleback()
     figure, (rate_axes, energy_axes) = plt.subplots(1, 2, figsize=(11, 4.5))
@@ -301,7 +352,7 @@ def rattleback_figure(plt, out: Path) -> None:
 
 FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure, cart_pendulum_figure,
            satellite_figure, unicycle_rotor_figure, falling_disk_figure, knife_edge_figure,
-           toda_figure, manakov_figure, effort_planner_figure,
+           toda_figure, manakov_figure, effort_planner_figure, gait_planner_figure,
            rattleback_figure]
 
 
