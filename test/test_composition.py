@@ -72,7 +72,7 @@ def cart_run(probe, sim_args, stabiliser_args, stabiliser_first, wall_timeout,
 
 
 @pytest.mark.parametrize('stabiliser_first, real_time_factor', [
-    (True, 1.0), (False, 1.0), (False, 5.0), (True, 0.2)])
+    (True, 1.0), (False, 1.0), (False, 5.0), (True, 0.5)])
 def test_shipped_configs_catch_the_pendulum_in_either_order(probe, stabiliser_first,
                                                             real_time_factor):
     """Today the pendulum fell before the stabiliser was connected and was caught only

@@ -1,7 +1,7 @@
 """gait_planner + roller_racer_sim over real topics, as users start them.
 
 The shipped pair (config/gait_planner.yaml, config/roller_racer_gait.yaml) in lock-step at
-real_time_factor 10, in either start order: from rest the racer reaches the issue's goal
+real_time_factor 20, in either start order: from rest the racer reaches the issue's goal
 (1.0, 0.3) within 0.05 m by 60 s of simulation time and stops oscillating, every stamp
 answered once. A planner on its own, started with no flags (wheel_damping 0: goals refused
 with the reason), is then attacked with bad goals, measurements and parameters and keeps
@@ -22,7 +22,7 @@ from rosutil import NodeProcess, diagnostics_of, stamp_seconds, started
 
 GOAL = (1.0, 0.3)
 DONE = ('arrived', 'failed', 'refused')
-FAST = ('-p', 'lockstep:=true', '-p', 'real_time_factor:=10.0')
+FAST = ('-p', 'lockstep:=true', '-p', 'real_time_factor:=20.0')
 
 
 def goal_msg(x, y, frame='odom'):

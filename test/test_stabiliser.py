@@ -443,7 +443,7 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
     100 Hz loop on a machine loaded by other work sees measurement delays of tens of
     milliseconds, and the sampled loop then loses the pendulum: seen at load 5-7 on
     2 cores). The loop is closed at 2 % of real time; once the stabiliser acts and the
-    probe hears the simulators they are reset to phi0 = 0.5 and set to real time, and
+    probe hears the simulators they are reset to phi0 = 0.5 and set to 5x real time, and
     the motion is judged from the reset on."""
     full, off = '/test_cart_full', '/test_cart_off'
     measured = {ns: recorded(probe, JointState, f'{ns}/joint_states') for ns in (full, off)}
@@ -464,7 +464,7 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
         since[ns] = len(measured[ns])
         probe.call(Empty, f'{ns}/cart_pendulum_sim/reset', Empty.Request())
         assert probe.set_parameters(f'{ns}/cart_pendulum_sim',
-                                    real_time_factor=1.0)[0].successful
+                                    real_time_factor=5.0)[0].successful
     runs = {}
     for ns in (full, off):
         probe.wait_for(lambda: any(list(j.position) == [0.0, 0.5]

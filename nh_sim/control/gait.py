@@ -95,10 +95,6 @@ PROPULSION_KEPT = 0.25    # offsets are limited to where a gait keeps this much 
 STOPPED_SPEED = 1e-3      # m/s: a racer slower than this has stopped
 
 
-def wrap(angle: float) -> float:
-    return math.remainder(angle, 2 * math.pi)
-
-
 @dataclasses.dataclass(frozen=True)
 class Gait:
     """φ = offset + amplitude sin(frequency t): the steady oscillation of a cycle."""
@@ -361,12 +357,6 @@ class GaitSteering:
                                                                      + slope[:-1]) / 2)])
         self._reaction = (angles, table - np.interp(0.0, angles, table))
 
-    def distance(self, x) -> tuple[float, float]:
-        """(ρ, α): distance and bearing of the goal from body 1's direction of travel."""
-        dx, dy = self.goal[0] - x[0], self.goal[1] - x[1]
-        heading = x[2] + (0.0 if self.direction > 0 else math.pi)
-        return math.hypot(dx, dy), wrap(math.atan2(dy, dx) - heading)
-
     def aim(self, x, travel=None) -> tuple[float, float]:
         """(offset, the distance along its arc to the goal): the handlebar offset whose path
         passes nearest the goal. Moving the handlebar to φ0 first turns body 1 by
@@ -427,7 +417,7 @@ class GaitSteering:
         ref = self.reference
         previous = Gait(0.0, self.settings.gait_frequency, x[3]) if ref is None else ref.gait
         start = stamp if ref is None or stamp - ref.end > ref.period else ref.end
-        rho, alpha = self.distance(x)
+        rho = math.hypot(self.goal[0] - x[0], self.goal[1] - x[1])
         tolerance = self.settings.goal_tolerance
         left = max(self.direction * x[4], 0.0) / self.coast_rate  # to coast on drag alone
         if self.state == 'coasting' and left < 0.25 * tolerance:
