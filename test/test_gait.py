@@ -212,3 +212,28 @@ def test_each_stamp_answered_once_and_an_older_stamp_is_a_new_run():
     assert steering.reference.start > 0
     assert steering.on_measurement(0.0, x) is not None  # older: a new run
     assert steering.reference.start == 0.0
+
+
+@pytest.mark.parametrize('phi0', [0.0, 0.3])
+def test_averaged_velocities_against_the_simulator(phi0):
+    """(G1) and (G2) against the simulator itself (shape mode, from rest to the periodic
+    regime): the cycle means of v and θ' over the last cycle of 60 s, a = 0.1."""
+    racer = RollerRacer(wheel_damping=0.1)
+    a, w = 0.1, 4.0
+    model = racer.with_parameters(gait_amplitude=a, gait_frequency=w, gait_offset=phi0)
+    period, steps = 2 * math.pi / w, 400
+    sim = Simulation(model, 'shape', period / steps, [0, 0, 0, phi0, 0, 0])
+    for _ in range(int(60.0 / period) * steps):
+        sim.step()
+    speeds, heading0 = [sim.state[4]], sim.state[2]
+    for _ in range(steps):
+        sim.step()
+        speeds.append(sim.state[4])
+    mean = (sum(speeds) - (speeds[0] + speeds[-1]) / 2) / steps
+    assert mean == pytest.approx(g1_steady_speed(racer, a, w, phi0), rel=0.02)
+    turn = (sim.state[2] - heading0) / period
+    assert turn == pytest.approx(g2_turn_rate(racer, a, w, phi0, mean), rel=0.02, abs=1e-6)
+    if phi0 == 0.0:  # (G3)
+        coupling = racer.inertia_body2 * racer.d1 - racer.inertia_body1 * racer.d2
+        assert mean == pytest.approx(coupling * a * a * w * w / (
+            4 * racer.wheel_damping * (racer.d1 + racer.d2)**2), rel=0.02)
