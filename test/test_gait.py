@@ -237,3 +237,12 @@ def test_averaged_velocities_against_the_simulator(phi0):
         coupling = racer.inertia_body2 * racer.d1 - racer.inertia_body1 * racer.d2
         assert mean == pytest.approx(coupling * a * a * w * w / (
             4 * racer.wheel_damping * (racer.d1 + racer.d2)**2), rel=0.02)
+
+
+@pytest.mark.parametrize('goal', [(-1.0, 0.0), (0.0, 1.5)], ids=['behind', 'abeam, close'])
+def test_goals_behind_or_inside_the_turning_circle_are_reached_slowly(goal):
+    """Behind: the tightest turn towards it; inside that turn's circle: straight on out of it
+    first. Turning at full lock the gait pushes least, so it takes minutes."""
+    steering, _, states, _ = issue_run(goal=goal, duration=250.0)
+    assert steering.state == 'arrived', steering.state
+    assert math.hypot(states[-1, 0] - goal[0], states[-1, 1] - goal[1]) < 0.02

@@ -91,6 +91,7 @@ from nh_sim.models import RollerRacer
 
 CYCLE_STEPS = 32          # RK4 steps of the cycle map per cycle
 BLEND_MARGIN = 0.05       # rad kept between the gait's reach and phi_limit
+TURN_FIRST = math.pi / 3  # rad: a goal further off the heading is turned to at full lock
 PROPULSION_KEPT = 0.25    # offsets are limited to where a gait keeps this much of its push
 STOPPED_SPEED = 1e-3      # m/s: a racer slower than this has stopped
 
@@ -382,13 +383,18 @@ class GaitSteering:
             miss = np.where(bent, np.abs(np.hypot(along, lateral - 1 / k) - 1 / np.abs(k)),
                             np.abs(lateral))
             miss = np.where(along > 0, miss, np.inf)
+            bearing = math.atan2(lateral[60], along[60])  # from the handlebar held where it is
+            if abs(bearing) > TURN_FIRST:  # far off the heading: the tightest turn towards it
+                miss = np.full_like(miss, np.inf)
         else:  # distance from the goal to the end of the arc
             ends = (np.where(bent, np.sin(k * travel) / k, travel),
                     np.where(bent, (1 - np.cos(k * travel)) / k, 0.0))
             miss = np.hypot(along - ends[0], lateral - ends[1])
-        if not np.isfinite(miss).any():  # the goal is behind: the tightest turn towards it
-            side = 1.0 if math.sin(math.atan2(dy, dx) - heading[60]) > 0 else -1.0
-            return self.direction * side * self.max_offset, -math.inf
+        if not np.isfinite(miss).any():  # the goal is behind: the tightest turn towards it,
+            side = 1.0 if lateral[60] > 0 else -1.0  # unless it lies inside that turn's
+            radius = 1 / abs(curvature[-1])          # circle: then straight on, out of it
+            inside = math.hypot(along[60], lateral[60] - side * radius) < radius
+            return 0.0 if inside else self.direction * side * self.max_offset, -math.inf
         best = np.flatnonzero(miss <= miss.min() + 1e-3)
         i = best[np.argmin(np.abs(offsets[best]))]
         rho, alpha = math.hypot(along[i], lateral[i]), math.atan2(lateral[i], along[i])
@@ -433,8 +439,8 @@ class GaitSteering:
         coast_offset, coast_ahead = self.aim(x, lambda offset: self.stop_distance(
             [Reference(previous, Gait(0.0, previous.frequency, offset))], x[4]))
         coast = Reference(previous, Gait(0.0, previous.frequency, coast_offset), start)
-        if self.state == 'steering' and (rho <= tolerance or self.stop_distance([coast], x[4])
-                                         >= coast_ahead - tolerance / 2):
+        if self.state == 'steering' and (rho <= tolerance or math.isfinite(coast_ahead) and (
+                self.stop_distance([coast], x[4]) >= coast_ahead - tolerance / 2)):
             self.state = 'coasting'
         if self.state == 'coasting':
             self.reference, ahead = coast, coast_ahead
@@ -474,7 +480,7 @@ class GaitSteering:
             coast = Reference(ref.gait, dataclasses.replace(ref.gait, amplitude=0.0))
             return self.stop_distance([ref, coast], x[4]) - ahead
         chosen = reference(amplitude)
-        if overshoot(chosen) > 0:
+        if math.isfinite(ahead) and overshoot(chosen) > 0:  # (a goal behind: turn first)
             low, high = 0.0, amplitude
             for _ in range(8):
                 middle = (low + high) / 2
