@@ -61,8 +61,11 @@ from the measured state:
 * the offset (:meth:`GaitSteering.aim`): moving the handlebar to φ0 turns body 1 at
   once by −∫ d2/c dφ (θ' = v sin φ/c − d2 φ'/c: the reaction, whatever the speed), then
   (G2) bends its path at κ(φ0) (its leading term: the racer is steered at speed); the
-  offset chosen is the one whose path passes nearest the goal. (At close range the reaction outweighs the turn it buys, so aiming at an arc
-  through the goal — pure pursuit — would swing the handlebar from stop to stop.)
+  offset chosen is the one whose path passes nearest the goal. (At close range the
+  reaction outweighs the turn it buys, so aiming at an arc through the goal — pure
+  pursuit — would swing the handlebar from stop to stop.) A goal more than 60° off the
+  heading is turned to at full lock or, when it lies inside that turn's circle, driven
+  away from straight on first;
 * the amplitude (and, above ``max_amplitude``, the frequency): the cycle map's end speed
   Ψ + Φ v0 = ``max_speed``, Ψ ∝ (aΩ)² to leading order (G1), two rounds;
 * reduced, by bisection, where stopping the gait after this cycle would carry the racer
