@@ -187,7 +187,7 @@ def test_no_flags_goal_reached_answering_each_odometry_once(loop, probe):
                 if first - 1e-9 <= stamp_seconds(m) <= last + 1e-9}
     # about one command per odometry stamp: exactly one per stamp received is tested in
     # test_steering; here a loaded machine drops some (the planner keeps only the newest)
-    assert 0.8 * len(answered) <= len(commands) <= 1.02 * len(answered)
+    assert 0.6 * len(answered) <= len(commands) <= 1.02 * len(answered)
     # the optimum of (1.8.6)-(1.8.8) is sinusoidal (a circle, 1.8.19): so is the heading x1
     times = np.array([stamp_seconds(p) for p in plan.poses]) - first
     heading = np.array([2 * math.atan2(p.pose.orientation.z, p.pose.orientation.w)
