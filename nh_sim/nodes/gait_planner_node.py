@@ -73,7 +73,7 @@ class GaitPlannerNode(GuardedNode):
         self._p = declare(self, self._specs)
         made = self._make(self._p)
         if isinstance(made, str):
-            raise ParameterError(made.split()[0].strip("'"), made)
+            raise ParameterError(made.split()[0].strip(":'"), made)
         self._steering = GaitSteering(*made)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._latest = {}  # topic -> (stamp ns, message)
