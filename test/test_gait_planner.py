@@ -18,7 +18,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.nodes import msgs
-from rosutil import NodeProcess, diagnostics_of, stamp_seconds, started
+from rosutil import NodeProcess, diagnostics_of, run_to_exit, stamp_seconds, started
 
 GOAL = (1.0, 0.3)
 DONE = ('arrived', 'failed', 'refused')
@@ -139,3 +139,8 @@ def test_no_flags_refuses_goals_then_hostile_inputs_leave_it_serving(module_prob
         module_probe.wait_for(lambda: len(efforts) > before, 10.0, f'answer {k}')
     assert all(math.isfinite(m.data[0]) for m in efforts)
     assert report()['callback_exceptions'] == '0' and lone_planner.running()
+
+
+def test_inconsistent_plant_or_gait_at_start_up_exits_2_naming_the_parameter():
+    code, output = run_to_exit('gait_planner', '-p', 'max_gait_frequency:=1.0')
+    assert code == 2 and "invalid parameter 'max_gait_frequency'" in output, output
