@@ -6,7 +6,7 @@ import sys
 
 import rclpy
 from rclpy._rclpy_pybind11 import RCLError
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, ShutdownException
 
 from nh_sim.mechanics.yaml_system import SystemFileError
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
@@ -38,8 +38,8 @@ def run_node(executable: str, make_node, args=None) -> int:
                   file=sys.stderr)
             return 2
         rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+    except (KeyboardInterrupt, ExternalShutdownException, ShutdownException):
+        pass  # Ctrl-C: the context (and with it the global executor) is shut down
     except (RCLError, RuntimeError):
         # after Ctrl-C shut the context down, a take in flight fails inside rclpy (RCLError,
         # or pybind11's "Unable to convert call argument" RuntimeError): not a failure

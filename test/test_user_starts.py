@@ -49,4 +49,5 @@ def test_every_executable_starts_as_users_start_it(module_probe, tmp_path, way):
         assert not silent, {e: processes[e].output()[-1500:] for e in silent}
     finally:
         codes = {e: p.stop() for e, p in processes.items()}
-    assert all(code == 0 for code in codes.values()), codes
+    failed = {e: (code, processes[e].output()[-2500:]) for e, code in codes.items() if code}
+    assert not failed, failed
