@@ -96,7 +96,6 @@ CYCLE_STEPS = 32          # RK4 steps of the cycle map per cycle
 BLEND_MARGIN = 0.05       # rad kept between the gait's reach and phi_limit
 TURN_FIRST = math.pi / 3  # rad: a goal further off the heading is turned to at full lock
 PROPULSION_KEPT = 0.25    # offsets are limited to where a gait keeps this much of its push
-STOPPED_SPEED = 1e-3      # m/s: a racer slower than this has stopped
 
 
 @dataclasses.dataclass(frozen=True)
@@ -239,9 +238,6 @@ class GaitSettings:
     handlebar_bandwidth: float = 10.0  # rad/s: the handlebar loop's natural frequency (ζ = 1)
     max_effort: float = 5.0           # N m: saturation of the handlebar torque
     max_attempts: int = 5             # roll-outs that stop outside the tolerance before failing
-
-
-STATES = ('idle', 'steering', 'coasting', 'arrived', 'failed', 'refused')
 
 
 class GaitSteering:
