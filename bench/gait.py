@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from nh_sim.control.closed_loop import run_steered
+from nh_sim.control.closed_loop import run_sampled
 from nh_sim.control.gait import Gait, GaitSteering, cycle_of
 from nh_sim.models import RollerRacer
 from nh_sim.simulation import Simulation
@@ -72,7 +72,7 @@ def main() -> None:
     steering = GaitSteering(racer)
     steering.set_goal((1.0, 0.3))
     timed = Timed(steering)
-    run_steered(racer, timed, 60.0)
+    run_sampled(racer, timed.on_measurement, 60.0, period=0.02, every=20)
     answers = np.array([t for t, _ in timed.answers])
     choices = np.array([t for t, new in timed.answers if new])
     print()

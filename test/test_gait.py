@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from nh_sim.control.closed_loop import run_steered
+from nh_sim.control.closed_loop import run_sampled
 from nh_sim.control.gait import Gait, GaitSettings, GaitSteering, Reference, cycle_of
 from nh_sim.models import RollerRacer
 from nh_sim.simulation import Simulation
@@ -161,7 +161,8 @@ def issue_run(racer=None, goal=(1.0, 0.3), duration=60.0, **settings):
     racer = racer or RollerRacer(wheel_damping=0.1)
     steering = GaitSteering(racer, GaitSettings(**settings))
     assert steering.set_goal(goal) is None
-    times, states, efforts = run_steered(racer, steering, duration)
+    times, states, efforts = run_sampled(racer, steering.on_measurement, duration,
+                                         period=0.02, every=20)
     return steering, times, states, efforts
 
 

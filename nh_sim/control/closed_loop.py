@@ -40,20 +40,22 @@ def feedback(law, state, max_effort: float) -> tuple[float | np.ndarray, str | N
     return np.clip(effort, -max_effort, max_effort), None
 
 
-def run_closed_loop(model, law, x0, duration: float, dt: float = 1e-3, period: float = 0.01,
-                    max_effort: float = float('inf'), every: int = 10):
-    """(times, states, efforts) of ``model`` under ``law`` (None: no control).
+def run_sampled(model, answer, duration: float, x0=None, dt: float = 1e-3,
+                period: float = 0.01, every: int = 10):
+    """(times, states, efforts) of ``model`` in dynamic mode answered every ``period`` as a
+    controller node answers a simulator's measurements: ``answer(stamp, state)`` gives the
+    effort (a scalar goes to every input), or None: the effort is held.
 
-    Where :func:`feedback` refuses to act the effort is zero, as in the node. The
-    efforts are one column per input, or a vector for a model of one input.
+    The efforts are one column per input, or a vector for a model of one input.
     """
     sim = Simulation(model, 'dynamic', dt, x0)
     hold = max(1, round(period / dt))
     times, states, efforts = [], [], []
     for k in range(int(round(duration / dt))):
         if k % hold == 0:
-            effort = 0.0 if law is None else feedback(law, sim.state, max_effort)[0]
-            sim.command = np.zeros(len(model.input_names)) + effort
+            effort = answer(sim.time, sim.state)
+            if effort is not None:
+                sim.command = np.zeros(len(model.input_names)) + effort
         if k % every == 0:
             times.append(sim.time)
             states.append(sim.state.copy())
@@ -64,23 +66,10 @@ def run_closed_loop(model, law, x0, duration: float, dt: float = 1e-3, period: f
             efforts[:, 0] if efforts.shape[1] == 1 else efforts)
 
 
-def run_steered(model, steering, duration: float, x0=None, dt: float = 1e-3,
-                period: float = 0.02, every: int = 20):
-    """(times, states, efforts) of ``model`` in dynamic mode answering to ``steering``
-    every ``period`` as a controller node answers a simulator's measurements: its
-    ``on_measurement(stamp, state)`` gives the effort (one input) or None (the effort is
-    held); the gait planner's :class:`~nh_sim.control.gait.GaitSteering`."""
-    sim = Simulation(model, 'dynamic', dt, x0)
-    hold = max(1, round(period / dt))
-    times, states, efforts = [], [], []
-    for k in range(int(round(duration / dt))):
-        if k % hold == 0:
-            effort = steering.on_measurement(sim.time, sim.state)
-            if effort is not None:
-                sim.command = np.zeros(len(model.input_names)) + effort
-        if k % every == 0:
-            times.append(sim.time)
-            states.append(sim.state.copy())
-            efforts.append(float(sim.command[0]))
-        sim.step()
-    return np.array(times), np.array(states), np.array(efforts)
+def run_closed_loop(model, law, x0, duration: float, dt: float = 1e-3, period: float = 0.01,
+                    max_effort: float = float('inf'), every: int = 10):
+    """:func:`run_sampled` under ``law`` (None: no control). Where :func:`feedback` refuses
+    to act the effort is zero, as in the node."""
+    def answer(_, state):
+        return 0.0 if law is None else feedback(law, state, max_effort)[0]
+    return run_sampled(model, answer, duration, x0, dt, period, every)

@@ -40,7 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nh_sim.control.closed_loop import run_closed_loop, run_steered
+from nh_sim.control.closed_loop import run_closed_loop, run_sampled
 from nh_sim.control.gait import GaitSteering
 from nh_sim.control.steering import Settings, plan_vehicle
 from nh_sim.control.tracking import PLANTS, drive_to_goal
@@ -307,7 +307,8 @@ def gait_planner_figure(plt, out: Path) -> None:
         steering = GaitSteering(racer)
         steering.set_goal(goal)
         chosen = Chosen(steering)
-        times, states, _ = run_steered(racer, chosen, 60.0)
+        times, states, _ = run_sampled(racer, chosen.on_measurement, 60.0, period=0.02,
+                                       every=20)
         miss = np.hypot(*(states[-1, :2] - goal))
         label = f'goal {goal}: {steering.state}, {1e3 * miss:.1f} mm off'
         path_axes.plot(states[:, 0], states[:, 1], color=colour, label=label)
