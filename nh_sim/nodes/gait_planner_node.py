@@ -35,7 +35,7 @@ from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
-from nh_sim.nodes.planner_node import NEWEST, pose_problem, yaw_of
+from nh_sim.nodes.planner_node import NEWEST, goal_problem, pose_problem, yaw_of
 from nh_sim.nodes.sim_node import QOS
 
 DEFAULTS = GaitSettings()
@@ -155,11 +155,8 @@ class GaitPlannerNode(GuardedNode):
 
     def _on_goal(self, msg: PoseStamped) -> None:
         position = msg.pose.position
-        problem = pose_problem(position.x, position.y, 0.0)
-        if problem is None and msg.header.frame_id != self._p['odom_frame_id']:
-            problem = (f"frame '{msg.header.frame_id}': goals must be in "
-                       f"'{self._p['odom_frame_id']}'")
-        problem = problem or self._steering.set_goal((position.x, position.y))
+        problem = goal_problem(msg, self._p['odom_frame_id']) or self._steering.set_goal(
+            (position.x, position.y))  # the orientation is not steered: not read
         if problem is not None:
             self._rejected_goals += 1
             self.get_logger().warning(f'rejected goal_pose: {problem}')

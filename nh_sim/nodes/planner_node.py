@@ -101,6 +101,16 @@ def pose_problem(x: float, y: float, yaw) -> str | None:
     return None
 
 
+def goal_problem(msg: PoseStamped, frame_id: str, yaw=0.0) -> str | None:
+    """Why the goal_pose ``msg`` (with ``yaw``, :func:`yaw_of` its orientation where that
+    counts) cannot be taken: a :func:`pose_problem`, or a frame other than ``frame_id``."""
+    position = msg.pose.position
+    problem = pose_problem(position.x, position.y, yaw)
+    if problem is None and msg.header.frame_id != frame_id:
+        problem = f"frame '{msg.header.frame_id}': goals must be in '{frame_id}'"
+    return problem
+
+
 class PlannerNode(GuardedNode):
 
     def __init__(self, node_name: str = 'planner', **kwargs) -> None:
@@ -199,10 +209,7 @@ class PlannerNode(GuardedNode):
     def _on_goal(self, msg: PoseStamped) -> None:
         position = msg.pose.position
         yaw = yaw_of(msg.pose.orientation)
-        problem = pose_problem(position.x, position.y, yaw)
-        if problem is None and msg.header.frame_id != self._p['odom_frame_id']:
-            problem = (f"frame '{msg.header.frame_id}': goals must be in "
-                       f"'{self._p['odom_frame_id']}'")
+        problem = goal_problem(msg, self._p['odom_frame_id'], yaw)
         if problem is not None:
             self._rejected_goals += 1
             self.get_logger().warning(f'rejected goal_pose: {problem}')
