@@ -6,6 +6,7 @@ stopped by that group, and nothing here outlives its test module.
 
 from __future__ import annotations
 
+import math
 import os
 import signal
 import subprocess
@@ -159,6 +160,18 @@ def started(executable: str, namespace: str, **parameters):
         text = str(value).lower() if isinstance(value, bool) else str(value)
         args += ['-p', f'{name}:={text}']
     return NodeProcess(executable, *args)
+
+
+def goal_msg(x, y, yaw=0.0, frame='odom', quaternion=None):
+    """A goal_pose as RViz sends it: (x, y) and the heading ``yaw`` (or ``quaternion``
+    (x, y, z, w) as given) in ``frame``."""
+    from geometry_msgs.msg import PoseStamped
+    msg = PoseStamped()
+    msg.header.frame_id = frame
+    msg.pose.position.x, msg.pose.position.y = x, y
+    q = msg.pose.orientation
+    q.x, q.y, q.z, q.w = quaternion or (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+    return msg
 
 
 def stamp_seconds(msg) -> float:

@@ -17,7 +17,7 @@ from sensor_msgs.msg import JointState
 from nh_sim.control.closed_loop import run_closed_loop
 from nh_sim.models import CartPendulum
 from nh_sim.nodes.stabiliser_node import SPECS, make_law
-from rosutil import NodeProcess, diagnostics_of, stamp_seconds, started
+from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started
 
 JUDGED_AT = 5.0  # s of simulation time: the full law has |phi| ~ 3e-3 rad by then
 CART_CONFIG = ('--params-file', 'config/cart_pendulum_sim.yaml')
@@ -130,12 +130,7 @@ def planner_run(probe, ns, goal, **sim_parameters):
         pub = probe.publisher(PoseStamped, f'{ns}/goal_pose', timeout=20.0)
         probe.wait_for(lambda: odom and probe.node.count_publishers(f'{ns}/cmd_vel') > 0,
                        20.0, 'odometry and the planner')
-        msg = PoseStamped()
-        msg.header.frame_id = 'odom'
-        msg.pose.position.x, msg.pose.position.y = goal[0], goal[1]
-        msg.pose.orientation.z, msg.pose.orientation.w = (math.sin(goal[2] / 2),
-                                                          math.cos(goal[2] / 2))
-        pub.publish(msg)
+        pub.publish(goal_msg(*goal))
         status = probe.wait_for(
             lambda: (diagnostics_of(diagnostics, f'{ns}/planner') or {}).get('state')
             in ('arrived', 'failed') and diagnostics_of(diagnostics, f'{ns}/planner'),

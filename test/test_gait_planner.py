@@ -18,19 +18,11 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.nodes import msgs
-from rosutil import NodeProcess, diagnostics_of, run_to_exit, stamp_seconds, started
+from rosutil import NodeProcess, diagnostics_of, goal_msg, run_to_exit, stamp_seconds, started
 
 GOAL = (1.0, 0.3)
 DONE = ('arrived', 'failed', 'refused')
 FAST = ('-p', 'lockstep:=true', '-p', 'real_time_factor:=20.0')
-
-
-def goal_msg(x, y, frame='odom'):
-    msg = PoseStamped()
-    msg.header.frame_id = frame
-    msg.pose.position.x, msg.pose.position.y = x, y
-    msg.pose.orientation.w = 1.0
-    return msg
 
 
 def start_pair(planner_first: bool, ns: str):
@@ -118,7 +110,7 @@ def test_no_flags_refuses_goals_then_hostile_inputs_leave_it_serving(module_prob
     results = module_probe.set_parameters(f'{ns}/gait_planner', phi_limit=3.0)
     assert not results[0].successful and 'jack-knife' in results[0].reason
     assert module_probe.set_parameters(f'{ns}/gait_planner', wheel_damping=0.1)[0].successful
-    for bad in (goal_msg(math.nan, 0.0), goal_msg(1e9, 0.0), goal_msg(1.0, 0.0, 'map')):
+    for bad in (goal_msg(math.nan, 0.0), goal_msg(1e9, 0.0), goal_msg(1.0, 0.0, frame='map')):
         goals.publish(bad)
     module_probe.wait_for(lambda: report()['rejected_goals'] == '4', 10.0, 'rejections')
     goals.publish(goal_msg(*GOAL))

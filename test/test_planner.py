@@ -22,7 +22,7 @@ from std_srvs.srv import Empty
 
 from nh_sim.control.steering import unicycle_flow
 from nh_sim.nodes import msgs
-from rosutil import NodeProcess, started, stamp_seconds
+from rosutil import NodeProcess, goal_msg, started, stamp_seconds
 
 NS = '/test_planner'
 TOLERANCE = (0.005, 0.01)
@@ -45,15 +45,6 @@ def stop_all(*processes):
     codes = {p: p.stop() for p in processes if p is not None}
     failures = [p.output() for p, code in codes.items() if code]
     assert not failures, '\n'.join(out[out.find('Traceback'):][-3000:] for out in failures)
-
-
-def goal_msg(x, y, yaw=None, frame='odom', quaternion=None):
-    msg = PoseStamped()
-    msg.header.frame_id = frame
-    msg.pose.position.x, msg.pose.position.y = x, y
-    q = msg.pose.orientation
-    q.x, q.y, q.z, q.w = quaternion or (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
-    return msg
 
 
 def pose_of(odom):

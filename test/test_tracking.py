@@ -13,7 +13,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control.tracking import PLANTS, computed_torque, drive_to_goal, measured
-from rosutil import diagnostics_of, stamp_seconds, started
+from rosutil import diagnostics_of, goal_msg, stamp_seconds, started
 
 GOAL = (1.0, 0.5, 0.6)
 TOLERANCE = (0.01, 0.02)  # m, rad: the issue's; the planner's default tolerance is tighter
@@ -104,12 +104,7 @@ def test_over_topics_in_lockstep_the_plant_reaches_the_goal_as_without_ros(probe
         pub = probe.publisher(PoseStamped, f'{ns}/goal_pose', timeout=20.0)
         probe.wait_for(lambda: odom and probe.node.count_publishers(f'{ns}/effort_cmd') > 0,
                        20.0, 'odometry and the planner')
-        msg = PoseStamped()
-        msg.header.frame_id = 'odom'
-        msg.pose.position.x, msg.pose.position.y = GOAL[0], GOAL[1]
-        msg.pose.orientation.z, msg.pose.orientation.w = (math.sin(GOAL[2] / 2),
-                                                          math.cos(GOAL[2] / 2))
-        pub.publish(msg)
+        pub.publish(goal_msg(*GOAL))
         status = probe.wait_for(
             lambda: (diagnostics_of(diagnostics, f'{ns}/planner') or {}).get('state')
             in ('arrived', 'failed') and diagnostics_of(diagnostics, f'{ns}/planner'),
