@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
@@ -191,7 +191,5 @@ class GaitPlannerNode(GuardedNode):
             'ignored_measurements': str(self._ignored),
             'callback_exceptions': str(self.callback_exception_count),
         }
-        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = msgs.time_msg(self._last_stamp * 1e-9)
-        self._diagnostics_pub.publish(array)
+        stamp = msgs.time_msg(self._last_stamp * 1e-9)
+        self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))

@@ -11,6 +11,7 @@ from typing import Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
@@ -98,6 +99,15 @@ def _diagonal_covariance(diagonal: Sequence[float]) -> np.ndarray:
     covariance = np.zeros(36)
     covariance[::7] = diagonal
     return covariance
+
+
+def diagnostic_array(status: DiagnosticStatus, values: dict, stamp: Time) -> DiagnosticArray:
+    """``status`` with ``values`` (str to str) as its key/values, alone in an array stamped
+    ``stamp``: what every node publishes on /diagnostics."""
+    status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+    array = DiagnosticArray(status=[status])
+    array.header.stamp = stamp
+    return array
 
 
 def stamp_ns(msg) -> int:

@@ -21,7 +21,7 @@ import dataclasses
 import math
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
 from rcl_interfaces.msg import SetParametersResult
@@ -280,7 +280,5 @@ class PlannerNode(GuardedNode):
                        'peak_tracking_heading_error': f'{t.peak_tracking_error[1]:.6e}',
                        'effort_integral': f'{t.effort_integral:.9g}',
                        'peak_effort': f'{t.peak_effort:.9g}'}
-        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = msgs.time_msg(max(self._last_stamp, 0.0))
-        self._diagnostics_pub.publish(array)
+        stamp = msgs.time_msg(max(self._last_stamp, 0.0))
+        self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))

@@ -17,11 +17,12 @@ import time
 from importlib.metadata import version
 from pathlib import Path
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from nh_sim import recording
+from nh_sim.nodes import msgs
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.parameters import ParameterError, Spec, declare
 
@@ -136,10 +137,8 @@ class RecorderNode(GuardedNode):
                   'messages': str(self._writer.message_count),
                   'topics': ' '.join(self._recorded),
                   'callback_exceptions': str(self.callback_exception_count)}
-        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = self.get_clock().now().to_msg()
-        self._diagnostics_pub.publish(array)
+        stamp = self.get_clock().now().to_msg()
+        self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
 
     def destroy_node(self) -> None:
         """Close the file (summary and footer) before the node goes."""

@@ -25,7 +25,7 @@ import time
 from collections import Counter
 
 import numpy as np
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
@@ -544,10 +544,8 @@ class SimNode(GuardedNode):
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),
         } | self._extra_diagnostics()
-        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = msgs.time_msg(sim_time)
-        self._diagnostics_pub.publish(array)
+        stamp = msgs.time_msg(sim_time)
+        self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
 
     def _extra_diagnostics(self) -> dict:
         try:

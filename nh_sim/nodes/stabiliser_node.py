@@ -34,7 +34,7 @@ import time
 
 import numpy as np
 import rclpy.clock
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from sensor_msgs.msg import JointState
@@ -309,7 +309,5 @@ class StabiliserNode(GuardedNode):
             'control_rate': f'{self._values["control_rate"]:g}',
             'callback_exceptions': str(self.callback_exception_count),
         }
-        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        array = DiagnosticArray(status=[status])
-        array.header.stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
-        self._diagnostics_pub.publish(array)
+        stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
+        self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
