@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import faulthandler
 import signal
 import sys
 
@@ -31,6 +32,7 @@ def run_node(executable: str, make_node, args=None) -> int:
     and every node made is destroyed before rclpy shuts down, also one whose
     constructor raised.
     """
+    faulthandler.enable()  # a crash in native code still says where (stderr)
     node, executor = None, None
     # SIGINT reaches Python only as a flag: rclpy's handler (installed by init) shuts the
     # context down, which ends the spin; Python's KeyboardInterrupt, raised at any point

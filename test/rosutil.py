@@ -112,6 +112,24 @@ class Probe:
         return {topic: self.wait_stamp(topic, newest, start, timeout)
                 for topic, (start, newest) in before.items()}
 
+    def held(self, topic: str, count: int = 3, timeout: float = 10.0) -> int:
+        """The stamp (ns) of a simulator holding still, proven by what it publishes: a held
+        simulator (paused, or in lock-step waiting for a command) republishes its newest
+        measurement every publish period, so the ``count`` next messages on ``topic`` must
+        all carry the newest stamp seen before them (a simulator that moved on fails)."""
+        newest = newest_stamp(self.inbox[topic])
+        stamps = {stamp_ns(m) for m in self.wait_messages(topic, count, timeout)}
+        assert stamps == {newest}, f'{topic} moved on from {newest} ns: {sorted(stamps)}'
+        return newest
+
+    def settled(self, topic: str, count: int = 3, timeout: float = 10.0) -> int:
+        """The stamp (ns) at which a simulator told to hold came to rest: once ``count``
+        messages in a row on ``topic`` carry one stamp, ``count`` more must carry it too."""
+        box = self.inbox[topic]
+        self.wait_for(lambda: len(box) >= count and len({stamp_ns(m) for m in box[-count:]})
+                      == 1, timeout, f'{topic} to hold still')
+        return self.held(topic, count, timeout)
+
     def spin_for(self, seconds: float) -> None:
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:

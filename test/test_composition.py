@@ -54,7 +54,12 @@ def cart_run(probe, sim_args, stabiliser_args, stabiliser_first, wall_timeout,
         ('stabiliser', *stabiliser_args)
     processes = [NodeProcess(first[0], *first[1:])]
     try:
-        probe.spin_for(2.0)  # the second one really comes later
+        # the second one really comes later: once the first is at work
+        if stabiliser_first:
+            probe.wait_for(lambda: probe.node.count_subscribers('/joint_states') > 1, 30.0,
+                           'the stabiliser listening')
+        else:
+            probe.wait_for(lambda: joints, 30.0, 'the simulator publishing')
         processes.append(NodeProcess(second[0], *second[1:]))
         if unpause:  # once the simulator holds the stabiliser's answer and the probe hears
             probe.wait_for(lambda: joints and int((diagnostics_of(
@@ -125,6 +130,7 @@ def test_no_flags_the_upright_pendulum_stays(probe):
 def planner_run(probe, ns, goal, **sim_parameters):
     """disk_sim + planner (no flags but ``sim_parameters``) to ``goal``: the final odom."""
     odom = recorded(probe, Odometry, f'{ns}/odom')
+    probe.listen(Odometry, f'{ns}/odom')  # for settled()
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     processes = [started('disk_sim', ns, **sim_parameters), started('planner', ns)]
     try:
@@ -136,7 +142,12 @@ def planner_run(probe, ns, goal, **sim_parameters):
             lambda: (diagnostics_of(diagnostics, f'{ns}/planner') or {}).get('state')
             in ('arrived', 'failed') and diagnostics_of(diagnostics, f'{ns}/planner'),
             60.0, 'the planner to finish')
-        probe.spin_for(0.5)  # the last odometry (a lock-step simulator then waits)
+        # the last odometry: the planner's final zero command in force, and a lock-step
+        # simulator then holding still (waiting for a command that does not come)
+        probe.wait_for(lambda: (odom[-1].twist.twist.linear.x, odom[-1].twist.twist.angular.z)
+                       == (0.0, 0.0), 20.0, 'the final zero command in force')
+        if sim_parameters.get('lockstep'):
+            probe.settled(f'{ns}/odom')
     finally:
         stop(*processes)
     assert status['state'] == 'arrived', status

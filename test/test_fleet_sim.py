@@ -51,13 +51,13 @@ def test_each_vehicle_has_its_own_topics_state_and_commands(fleet, probe):
     command.linear.x, command.angular.z = 0.4, 0.8
     probe.wait_for(lambda: pub.publish(command) or probe.spin_for(0.05) or (
         odom['b'] and odom['b'][-1].twist.twist.linear.x == 0.4), 10.0, 'b moving')
-    for _ in range(20):
-        pub.publish(command)
-        probe.spin_for(0.05)
+    moving = lambda: [m for m in odom['b'] if m.twist.twist.linear.x == 0.4]  # noqa: E731
+    probe.wait_for(lambda: pub.publish(command) or probe.spin_for(0.05) or len(moving()) > 25,
+                   30.0, '25 periods of b under the command', progress=lambda: len(odom['b']))
     nan = Twist()
     nan.linear.x = math.nan
     bad.publish(nan)
-    moving = [m for m in odom['b'] if m.twist.twist.linear.x == 0.4]
+    moving = moving()
     centres = np.array([[m.pose.pose.position.x - 0.5 * math.sin(2 * math.atan2(
         m.pose.pose.orientation.z, m.pose.pose.orientation.w)),
         m.pose.pose.position.y + 0.5 * math.cos(2 * math.atan2(
@@ -70,8 +70,10 @@ def test_each_vehicle_has_its_own_topics_state_and_commands(fleet, probe):
         'rejected_cmd_vel') == '1', 5.0, 'the rejection counted')
     assert diagnostics_of(diagnostics, f'{NS}/fleet_sim')['vehicles'] == '3'
     probe.call(Empty, f'{NS}/fleet_sim/reset', Empty.Request())
-    position = probe.wait_messages(f'{NS}/b/odom', 2)[-1].pose.pose.position
-    assert (position.x, position.y) == pytest.approx((1.0, 2.0), abs=0.05)
+    since = len(odom['b'])  # messages in flight may still carry the pose before the reset
+    probe.wait_for(lambda: any(math.hypot(m.pose.pose.position.x - 1.0, m.pose.pose.position.y
+                                          - 2.0) < 0.05 for m in odom['b'][since:]),
+                   10.0, 'b back at its initial state')
 
 
 def test_a_vehicle_turning_non_finite_is_frozen_and_the_others_go_on():

@@ -20,6 +20,7 @@ from geometry_msgs.msg import Twist
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
+from rcl_interfaces.srv import GetParameters
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty, Trigger
@@ -216,8 +217,11 @@ def test_simulator_survives_hostile_input_and_keeps_its_oracle(executable, modul
         @given(actions(common_specs(model_class), len(model_class.input_names)))
         def survives(stream):
             attack(probe, executable, stream, publishers)
-            probe.spin_for(0.05)  # time for the steps the stream provoked
-            assert process.running(), process.output()[-3000:]
+            # the node still serves, after all the stream provoked (its answer comes from
+            # the executor that took the stream)
+            answer = probe.call(GetParameters, f'{node_of(executable)}/get_parameters',
+                                GetParameters.Request(names=['real_time_factor']))
+            assert len(answer.values) == 1 and process.running(), process.output()[-3000:]
 
         survives()
         probe.call(Empty, f'{node_of(executable)}/reset', Empty.Request())

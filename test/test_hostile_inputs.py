@@ -52,21 +52,29 @@ def wait_level(probe, diagnostics, executable, level, timeout=10.0):
         f'{executable} diagnostics at level {level!r}')
 
 
-def send_efforts(probe, executable, efforts, diagnostics, seconds=None):
-    """Publish ``efforts`` every 20 ms for ``seconds``, or until a fault is reported
-    (then return that diagnostic status)."""
+def send_efforts(probe, executable, efforts, diagnostics, periods=None):
+    """Publish ``efforts`` once per measurement for ``periods`` measurements, or until a
+    fault is reported (then return that diagnostic status)."""
     pub = probe.publisher(Float64MultiArray, f'{namespace(executable)}/effort_cmd')
     message = Float64MultiArray(data=efforts)
-    if seconds is None:
+    if periods is None:
         return probe.wait_for(
             lambda: pub.publish(message) or probe.spin_for(0.02)
             or (status(probe, diagnostics, executable).get('_level') == DiagnosticStatus.ERROR
                 and status(probe, diagnostics, executable)),
             15.0, f'{executable} to report the fault')
-    for _ in range(int(seconds / 0.02)):
+    topic = published_measurements(probe, executable)
+    for _ in range(periods):
         pub.publish(message)
-        probe.spin_for(0.02)
+        probe.wait_messages(topic, 1)
     return None
+
+
+def published_measurements(probe, executable):
+    """The measurement topic of ``executable``, listened to."""
+    msg_type, topic = measurement_topic(executable)
+    probe.listen(msg_type, f'{namespace(executable)}/{topic}')
+    return f'{namespace(executable)}/{topic}'
 
 
 def reset_and_check_alive(probe, sims, executable, diagnostics):
@@ -100,8 +108,8 @@ def test_a_huge_effort_is_a_fault_not_a_death(sims, probe, executable):
 def test_sleigh_in_range_torque_for_a_while_does_not_kill_it(sims, probe):
     """Today: sleigh torque 1e4 N m for 0.3 s killed it."""
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
-    send_efforts(probe, 'sleigh_sim', [0.0, 1e4], diagnostics, seconds=0.3)
-    probe.spin_for(1.5)
+    send_efforts(probe, 'sleigh_sim', [0.0, 1e4], diagnostics, periods=15)
+    probe.wait_messages(published_measurements(probe, 'sleigh_sim'), 25)  # and on it goes
     assert sims['sleigh_sim'].running()
     reset_and_check_alive(probe, sims, 'sleigh_sim', diagnostics)
 
@@ -112,7 +120,7 @@ def test_sleigh_huge_initial_speed_then_reset(sims, probe):
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     assert probe.set_parameters(node, initial_state=[0.0, 0.0, 0.0, 2000.0, 1.0])[0].successful
     probe.call(Empty, f'{node}/reset', Empty.Request())
-    probe.spin_for(1.5)
+    probe.wait_messages(published_measurements(probe, 'sleigh_sim'), 25)  # and on it goes
     assert sims['sleigh_sim'].running()
     assert probe.set_parameters(node, initial_state=[0.0] * 5)[0].successful
     reset_and_check_alive(probe, sims, 'sleigh_sim', diagnostics)
@@ -125,7 +133,7 @@ def test_cart_with_a_tiny_mass_does_not_kill_it(sims, probe):
     assert probe.set_parameters(node, cart_mass=1e-5,
                                 initial_state=[0.0, 1.0, 0.0, 5.0])[0].successful
     probe.call(Empty, f'{node}/reset', Empty.Request())
-    send_efforts(probe, 'cart_pendulum_sim', [50.0], diagnostics, seconds=0.5)
+    send_efforts(probe, 'cart_pendulum_sim', [50.0], diagnostics, periods=25)
     assert sims['cart_pendulum_sim'].running()
     assert probe.set_parameters(node, cart_mass=1.0, initial_state=[0.0] * 4)[0].successful
     reset_and_check_alive(probe, sims, 'cart_pendulum_sim', diagnostics)

@@ -239,8 +239,9 @@ def test_sideways_move_and_preemption(quick, probe):
     """A pure sideways move (the hardest), pre-empting a goal in progress."""
     quick.move_simulator([0.2, -0.3, 2.0, 0.0, 0.0, 0.0])
     x, y, yaw = pose_of(quick.odom[-1])
+    commands = len(quick.commands)
     quick.goal_pub.publish(goal_msg(x + 2.0, y, yaw))
-    probe.spin_for(0.5)
+    probe.wait_for(lambda: len(quick.commands) > commands + 5, 15.0, 'the first goal under way')
     sideways = (x - 0.5 * math.sin(yaw), y + 0.5 * math.cos(yaw), yaw)
     status, _ = quick.drive_to(sideways, 15.0)
     quick.assert_arrived(sideways, status)

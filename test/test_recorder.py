@@ -57,15 +57,19 @@ def run(tmp_path_factory):
         probe.wait_for(recording_all, 20.0, 'the recorder recording all its topics')
         marks = {topic: len(box) for topic, box in boxes.items()}
         sent = []
-        for k in range(40):  # 2 s of commands at 20 Hz, each one different
+        for k in range(40):  # 40 commands, each one different, one per odometry period
             msg = Twist()
             msg.linear.x, msg.angular.z = 0.2 + 0.005 * k, 0.8
             pub.publish(msg)
             sent.append(msg)
-            probe.spin_for(0.05)
-        probe.spin_for(0.3)
+            probe.wait_messages(f'{NS}/odom', 1)
+        probe.wait_messages(f'{NS}/odom', 2)
         assert sim.stop() == 0, sim.output()
-        probe.spin_for(0.5)  # the last messages reach both subscribers
+        # the last messages have reached the recorder once its count stands still over two
+        # of its reports made after the simulator stopped
+        since = len(diagnostics)
+        probe.wait_for(lambda: len(counts := recorded_counts(diagnostics[since:], output)) >= 2
+                       and counts[-1] == counts[-2], 30.0, 'the recorder to take the last messages')
         recorders[1].process.send_signal(signal.SIGKILL)
         recorders[1].process.wait(10)
         recorders[1].stop()
@@ -80,6 +84,12 @@ def run(tmp_path_factory):
                 process.stop()
         probe.close()
         context.try_shutdown()
+
+
+def recorded_counts(diagnostics, path) -> list[int]:
+    """The message counts reported in ``diagnostics`` by the recorder writing ``path``."""
+    return [int(values['messages']) for array in diagnostics for status in array.status
+            if (values := {kv.key: kv.value for kv in status.values}).get('output') == str(path)]
 
 
 def recorded(path):

@@ -19,6 +19,7 @@ SIM_TIME = '/test_sim_time'
 PAUSED = '/test_paused'
 LOCKSTEP = '/test_lockstep'
 PERIOD = 0.02  # s: the default publish period (50 Hz)
+PERIOD_NS = 20_000_000
 
 
 @pytest.fixture(scope='module')
@@ -60,17 +61,14 @@ def test_paused_keeps_topics_alive_with_the_last_stamp_and_steps_one_period(sims
     assert answer.success, answer.message
     probe.wait_for(lambda: newest_stamp(odom) == pytest.approx(PERIOD, abs=1e-12), 5.0,
                    'odom one publish period later')
-    probe.spin_for(0.3)
-    assert newest_stamp(odom) == pytest.approx(PERIOD, abs=1e-12), 'one period, then still'
+    assert probe.held(f'{PAUSED}/odom', 5) == PERIOD_NS, 'one period, then still'
     assert probe.set_parameters(f'{PAUSED}/disk_sim', paused=False)[0].successful
     probe.wait_for(lambda: newest_stamp(odom) > 0.2, 5.0, 'time running again')
     refused = probe.call(Trigger, f'{PAUSED}/disk_sim/step', Trigger.Request())
     assert not refused.success and 'not paused' in refused.message
     assert probe.set_parameters(f'{PAUSED}/disk_sim', paused=True)[0].successful
-    probe.spin_for(0.2)
-    frozen = newest_stamp(odom)
-    probe.wait_messages(f'{PAUSED}/odom', 5)
-    assert newest_stamp(odom) == frozen
+    frozen = probe.settled(f'{PAUSED}/odom', 5)
+    assert frozen > 0.2e9 and probe.held(f'{PAUSED}/odom', 5) == frozen
 
 
 def test_lockstep_advances_one_period_per_command_and_waits_otherwise(sims, probe):
@@ -79,8 +77,8 @@ def test_lockstep_advances_one_period_per_command_and_waits_otherwise(sims, prob
     pub = probe.publisher(Twist, f'{LOCKSTEP}/cmd_vel')
     probe.wait_messages(f'{LOCKSTEP}/odom', 3, timeout=15.0)
     start = newest_stamp(odom)
-    probe.spin_for(0.3)
-    assert newest_stamp(odom) == start, 'no command: waiting (real_time_factor 0 too)'
+    assert probe.held(f'{LOCKSTEP}/odom') == round(start * 1e9), \
+        'no command: waiting (real_time_factor 0 too)'
     probe.wait_for(lambda: (diagnostics_of(diagnostics, LOCKSTEP) or {}).get('run_state')
                    == 'waiting_for_command', 5.0, 'run_state waiting_for_command')
     command = Twist()
@@ -90,8 +88,8 @@ def test_lockstep_advances_one_period_per_command_and_waits_otherwise(sims, prob
         pub.publish(command)
         probe.wait_for(lambda k=k: newest_stamp(odom) >= start + k * PERIOD - 1e-9, 5.0,
                        f'measurement {k}')
-    probe.spin_for(0.3)
-    assert newest_stamp(odom) == pytest.approx(start + answers * PERIOD, abs=1e-9)
+    assert probe.held(f'{LOCKSTEP}/odom') * 1e-9 == pytest.approx(start + answers * PERIOD,
+                                                                   abs=1e-9)
     distance = odom[-1].pose.pose.position.x
     assert distance == pytest.approx(0.5 * answers * PERIOD, rel=0.2)  # turning a little
 

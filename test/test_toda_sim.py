@@ -102,14 +102,16 @@ def test_lockstep_advances_one_period_per_empty_effort_command(sims, probe):
     joints = probe.listen(JointState, f'{LOCKSTEP}/joint_states')
     pub = probe.publisher(Float64MultiArray, f'{LOCKSTEP}/effort_cmd')
     latest = lambda: max(stamp_seconds(m) for m in joints)  # noqa: E731
+    topic = f'{LOCKSTEP}/joint_states'
     probe.wait_for(lambda: joints, 15.0, 'the waiting lattice')
-    probe.spin_for(0.2)
-    assert latest() == 0.0  # waiting for the first command
+    assert probe.held(topic) == 0  # waiting for the first command
     for k in range(1, 6):
         pub.publish(Float64MultiArray(data=[]))
         probe.wait_for(lambda: latest() >= 0.02 * k - 1e-9, 10.0, f'period {k}')
-    probe.spin_for(0.3)
-    assert latest() == pytest.approx(0.1, abs=1e-9)
-    pub.publish(Float64MultiArray(data=[1.0]))  # wrong length: refused, releases nothing
-    probe.spin_for(0.3)
-    assert latest() == pytest.approx(0.1, abs=1e-9) and sims['lockstep'].running()
+    assert probe.held(topic) == 100_000_000
+    # wrong length: refused, releases nothing; the good one after it (same publisher,
+    # reliable: taken in order) releases exactly one period
+    pub.publish(Float64MultiArray(data=[1.0]))
+    pub.publish(Float64MultiArray(data=[]))
+    probe.wait_for(lambda: latest() >= 0.12 - 1e-9, 10.0, 'the period after the refusal')
+    assert probe.held(topic) == 120_000_000 and sims['lockstep'].running()
