@@ -7,8 +7,8 @@ import signal
 import sys
 
 import rclpy
-from rclpy._rclpy_pybind11 import RCLError
-from rclpy.executors import ExternalShutdownException, ShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.signals import SignalHandlerOptions
 
 from nh_sim.mechanics.yaml_system import SystemFileError
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
@@ -21,52 +21,69 @@ from nh_sim.nodes.guarded import destroy_nodes
 from nh_sim.nodes.parameters import ParameterError
 
 
+STOP_LATENCY = 0.1  # s: at most this long from SIGINT/SIGTERM to the end of the spin
+
+
+class StopRequest:
+    """SIGINT and SIGTERM as a request to stop, taken on the main thread.
+
+    rclpy's own handlers (``SignalHandlerOptions.ALL``) shut the context down from a
+    thread of their own while the main thread may be in the middle of a publish or a
+    take: that raced (an RCLError or a pybind11 RuntimeError in flight, and one SIGSEGV
+    in 200 start/stop cycles of disk_sim). Here the handler only records the signal; the
+    spin looks at it every :data:`STOP_LATENCY` s and everything after it (executor
+    shutdown, node destruction, rclpy shutdown) runs on the one thread that used rclpy.
+    A second signal while the node is still being built (a long derivation of a system
+    file) interrupts the build."""
+
+    def __init__(self) -> None:
+        self.signals: list[int] = []
+        self.building = True
+        for signum in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, self._handle)
+
+    def _handle(self, signum, frame) -> None:
+        self.signals.append(signum)
+        if self.building and len(self.signals) > 1:
+            raise KeyboardInterrupt
+
+    @property
+    def requested(self) -> bool:
+        return bool(self.signals)
+
+
 def run_node(executable: str, make_node, args=None) -> int:
-    """Spin the node built by ``make_node(name)`` until shutdown.
+    """Spin the node built by ``make_node(name)`` until SIGINT or SIGTERM.
 
     Any failure to start (a bad parameter, bad ``--ros-args``, anything raised while
     the node is built) ends the process with exit code 2 and one line on stderr.
     Once spinning, the node's callbacks guard themselves (:mod:`nh_sim.nodes.guarded`).
     SIGINT (Ctrl-C) and SIGTERM end it alike with exit code 0, also while it starts
-    (rclpy's handlers shut the context down; what then fails in flight is no failure),
-    and every node made is destroyed before rclpy shuts down, also one whose
-    constructor raised.
+    (:class:`StopRequest`), and every node made is destroyed before rclpy shuts down,
+    also one whose constructor raised.
     """
     faulthandler.enable()  # a crash in native code still says where (stderr)
+    stop = StopRequest()
     node, executor = None, None
-    # SIGINT reaches Python only as a flag: rclpy's handler (installed by init) shuts the
-    # context down, which ends the spin; Python's KeyboardInterrupt, raised at any point
-    # (also inside rclpy: a half-built object printed a traceback at exit), is not needed
-    interrupted = []
-    signal.signal(signal.SIGINT, lambda signum, frame: interrupted.append(signum))
     try:
         try:
-            rclpy.init(args=args)
-            if interrupted:  # before rclpy's handler was installed
-                return 0
-            # the executor before the node: one made after a signal shut the context down
-            # fails half-built (and rclpy's Executor.__del__ then prints a traceback)
+            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
             executor = SingleThreadedExecutor()
             node = make_node(executable)
         except (ParameterError, SystemFileError) as error:
             print(f'{executable}: {error}', file=sys.stderr)
             return 2
+        except KeyboardInterrupt:
+            return 0  # a second signal while building
         except Exception as error:  # noqa: BLE001 -- one line, not a traceback
-            if executor is not None and not rclpy.ok():
-                return 0  # a signal shut the context down while the node was being built
             reason = ' '.join(str(error).split()) or type(error).__name__
             print(f'{executable}: cannot start: {type(error).__name__}: {reason}',
                   file=sys.stderr)
             return 2
+        stop.building = False
         executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException, ShutdownException):
-        pass  # Ctrl-C or SIGTERM: rclpy shut the context down
-    except (RCLError, RuntimeError):
-        # after Ctrl-C shut the context down, a take in flight fails inside rclpy (RCLError,
-        # or pybind11's "Unable to convert call argument" RuntimeError): not a failure
-        if node is not None and node.context.ok():
-            raise
+        while not stop.requested and executor.context.ok():
+            executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
         if executor is not None:
             executor.shutdown(timeout_sec=1.0)
