@@ -146,13 +146,15 @@ def stepping_rate(model, executable):
     at the shipped config's mode, step and integrator."""
     shipped = shipped_config(executable)
     mode = shipped.get('mode', model.modes[0])
-    sim = Simulation(model, mode, shipped.get('dt', 1e-3), shipped.get('initial_state'),
-                     shipped.get('integrator', 'rk4'))
+    sim = Simulation.as_node(model, mode, shipped.get('initial_state'),
+                             integrator=shipped.get('integrator'), dt=shipped.get('dt', 1e-3),
+                             publish_rate=shipped.get('publish_rate', PUBLISH_RATE),
+                             tolerance=shipped.get('tolerance'))
     start, steps = time.process_time(), 0
     while time.process_time() - start < 1.0:
-        for _ in range(1000):
+        for _ in range(50):
             sim.step()
-        steps += 1000
+        steps += 50
     return steps * sim.dt / (time.process_time() - start)
 
 

@@ -53,6 +53,7 @@ from nh_sim.visuals import shapes
 
 QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 DIAGNOSTICS_PERIOD = 1.0  # s of wall time
+FAST_SLICE = 0.005  # s of the node thread's CPU time one tick runs at real_time_factor 0
 HOLD_PERIOD_BOUNDS = (0.01, 1.0)  # s of wall time between republished measurements when held
 DEFAULT_POSE_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
 DEFAULT_TWIST_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
@@ -163,15 +164,17 @@ class VehicleTopics:
         self.joint_pub = (node.create_publisher(JointState, prefix + 'joint_states', QOS,
                                                 **events)
                           if model_class.joint_names else None)
+        self._subscription = None
         if mode == 'dynamic':
-            node.create_subscription(Float64MultiArray, prefix + 'effort_cmd', self._on_effort,
-                                     QOS, **sub_events)
+            self._subscription = node.create_subscription(
+                Float64MultiArray, prefix + 'effort_cmd', self._on_effort, QOS, **sub_events)
         elif mode == 'kinematic' and stamped:
-            node.create_subscription(TwistStamped, prefix + 'cmd_vel',
-                                     lambda msg: self._on_twist(msg.twist), QOS, **sub_events)
+            self._subscription = node.create_subscription(
+                TwistStamped, prefix + 'cmd_vel', lambda msg: self._on_twist(msg.twist), QOS,
+                **sub_events)
         elif mode == 'kinematic':
-            node.create_subscription(Twist, prefix + 'cmd_vel', self._on_twist, QOS,
-                                     **sub_events)
+            self._subscription = node.create_subscription(
+                Twist, prefix + 'cmd_vel', self._on_twist, QOS, **sub_events)
 
     def _accept(self, topic: str, command, reason: str | None) -> None:
         if reason is not None:
@@ -194,6 +197,17 @@ class VehicleTopics:
 
     def _on_effort(self, msg: Float64MultiArray) -> None:
         self._accept('effort_cmd', *msgs.efforts_to_input(msg.data, self._model_class.input_names))
+
+    def take_command(self) -> None:
+        """Take the next waiting command, if any, and handle it now (its guarded callback),
+        as the executor would: one message a call, in the order they came."""
+        subscription = self._subscription
+        if subscription is None:
+            return
+        with subscription.handle:
+            taken = subscription.handle.take_message(subscription.msg_type, subscription.raw)
+        if taken is not None:
+            subscription.callback(taken[0])
 
     def expire(self, now: float, timeout: float) -> bool:
         """Drop a command older than ``timeout`` (zero command); True when it just did."""
@@ -418,13 +432,29 @@ class SimNode(GuardedNode):
             self._tick.reset()
 
     def _on_tick(self) -> None:
-        """Advance to the step the pacer allows now; sleep while paused or waiting."""
-        self._advance_to(self._pacer.target(self._sim.steps, time.monotonic()))
-        if self._pacer.state(self._sim.steps) is not RunState.RUNNING:
-            self._tick.cancel()  # woken by a command (lock-step) or by resuming
+        """Advance to the step the pacer allows now; sleep while paused or waiting.
 
-    def _advance_to(self, target: int) -> None:
-        """Step to ``target``, publishing at every publish instant on the way."""
+        At real_time_factor 0 one tick runs for ``FAST_SLICE`` of CPU time (not wall time: a
+        loaded machine preempts it without ending the slice early) and takes each
+        vehicle's next command at every publish instant on the way (as the executor would
+        deliver it between two ticks: it acts from that period on, and in lock-step it
+        releases the next one), so that the executor's wait, a few hundred µs a spin, is
+        paid once a slice rather than once every few periods; services, parameters and the
+        other timers are served between slices."""
+        pacer, sim = self._pacer, self._sim
+        fast = not pacer.real_time_factor
+        end = time.thread_time() + FAST_SLICE
+        while True:
+            self._advance_to(pacer.target(sim.steps, time.monotonic()), take_commands=fast)
+            if pacer.state(sim.steps) is not RunState.RUNNING:
+                self._tick.cancel()  # woken by a command (lock-step) or by resuming
+                return
+            if not fast or time.thread_time() >= end or not self.context.ok():
+                return
+
+    def _advance_to(self, target: int, take_commands: bool = False) -> None:
+        """Step to ``target``, publishing at every publish instant on the way (and then
+        taking each vehicle's next waiting command, if ``take_commands``)."""
         sim, period = self._sim, self._steps_per_publish
         while sim.steps < target and self.context.ok():
             for _ in range(min(target, (sim.steps // period + 1) * period) - sim.steps):
@@ -433,6 +463,9 @@ class SimNode(GuardedNode):
                 self._check_timeouts()
                 self._answered.clear()
                 self._publish()
+                if take_commands:
+                    for vehicle in self._vehicles:
+                        vehicle.take_command()
         fault = self._fault()
         if fault is not None and fault != self._reported_fault:
             self._reported_fault = fault
