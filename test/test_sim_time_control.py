@@ -8,7 +8,7 @@ in its own namespace, once per module, and stopped by its process group.
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, Vector3
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Trigger
@@ -132,3 +132,35 @@ def test_a_shipped_config_applies_under_a_namespace(probe):
         assert values[0].bool_value is True  # the file's value; the default is false
     finally:
         assert process.stop() == 0, process.output()
+
+
+def test_lockstep_at_full_speed_takes_one_waiting_command_per_period(probe):
+    """Commands queued while a lock-step simulator runs at real_time_factor 0 each act for
+    exactly one period, in order (the node takes them itself between the periods of a
+    tick, one a publish instant, as the executor would deliver them). In-process: the
+    simulator in the probe's executor."""
+    from rclpy.parameter import Parameter
+
+    from nh_sim.models import VerticalDisk
+    from nh_sim.nodes.sim_node import SimNode
+    from nh_sim.pacing import RunState
+    node = SimNode(VerticalDisk, 'disk_sim', context=probe.node.context,
+                   namespace='/test_take_commands', parameter_overrides=[
+                       Parameter('lockstep', value=True),
+                       Parameter('real_time_factor', value=0.0),
+                       Parameter('cmd_vel_timeout', value=0.0)])
+    probe.executor.add_node(node)
+    try:
+        pub = probe.publisher(Twist, '/test_take_commands/cmd_vel')
+        speeds = (0.5, -0.25, 2.0)
+        for speed in speeds:
+            pub.publish(Twist(linear=Vector3(x=speed)))
+        probe.wait_for(lambda: node._sim.steps == len(speeds), 20.0, 'three periods')
+        probe.spin_for(0.1)  # no fourth period without a fourth command
+        assert node._sim.steps == len(speeds)
+        assert node._pacer.state(node._sim.steps) is RunState.WAITING
+        assert node._sim.state[0] == pytest.approx(PERIOD * sum(speeds), abs=1e-12)
+        assert node._sim.command[0] == speeds[-1]
+    finally:
+        probe.executor.remove_node(node)
+        node.destroy_node()
