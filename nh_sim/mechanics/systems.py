@@ -253,3 +253,40 @@ SATELLITE = AttitudeDeclaration(
 )
 
 ALL += (ROLLING_BALL, SATELLITE)
+
+RIGID_BODY = AttitudeDeclaration(
+    name='rigid_body',
+    title='The free rigid body on SO(3) (Bloch §1.10): (1.10.2)–(1.10.3), Euler–Poincaré',
+    coordinates=(),
+    attitudes=(Attitude(),),  # Q body to space: q_w..q_z, R_ij; Ω body (no constraints)
+    parameters=tuple(
+        Parameter(f'lambda{i}', f'Lambda{i}', float(i), -1e9, 1e9, 'kg m^2',
+                  f'Λ_{i} of J(Ω) = ΛΩ + ΩΛ (I_1 = Λ_2 + Λ_3, I_2 = Λ_3 + Λ_1, '
+                  'I_3 = Λ_1 + Λ_2)') for i in (1, 2, 3)),
+    # (1.10.3) for n = 3: l(Ω) = ½⟨Ω, J(Ω)⟩ = ½ Σ I_i Ω_i² with hat(Ω) the skew matrix Ω
+    kinetic='((Lambda2 + Lambda3)*Omega1**2 + (Lambda3 + Lambda1)*Omega2**2'
+            ' + (Lambda1 + Lambda2)*Omega3**2)/2',
+    speeds=(('Omega1', 'Omega1'), ('Omega2', 'Omega2'), ('Omega3', 'Omega3')),
+)
+
+TODA_SIZES = range(2, 9)  # the lattices with a generated module: particles = 2 … 8
+
+
+def toda(particles: int) -> Declaration:
+    """The nonperiodic Toda lattice of ``particles`` (Bloch §1.13, (1.13.1)): unit masses
+    at x_1 … x_n, L = ½ Σ x_k'² − Σ exp(x_k − x_{k+1}), the speeds y_k = x_k'."""
+    k = range(1, particles + 1)
+    return Declaration(
+        name=f'toda_{particles}',
+        title=f'The Toda lattice of {particles} particles (Bloch §1.13): (1.13.1)',
+        coordinates=tuple(f'x_{i}' for i in k),
+        parameters=(),
+        kinetic=' + '.join(f'x_{i}_dot**2/2' for i in k),
+        potential=' + '.join(f'exp(x_{i} - x_{i + 1})' for i in k[:-1]),
+        speeds=tuple((f'y_{i}', f'x_{i}_dot') for i in k),
+    )
+
+
+TODA = tuple(toda(n) for n in TODA_SIZES)
+
+ALL += (RIGID_BODY, *TODA)

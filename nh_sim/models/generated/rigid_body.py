@@ -1,0 +1,182 @@
+"""The free rigid body on SO(3) (Bloch §1.10): (1.10.2)–(1.10.3), Euler–Poincaré.
+
+Generated from the declaration 'rigid_body' in nh_sim.mechanics.systems
+by `python -m nh_sim.mechanics.generate`. Do not edit: test/test_declared.py
+regenerates it and fails on any difference.
+
+State ('q_w', 'q_x', 'q_y', 'q_z', 'Omega1', 'Omega2', 'Omega3'),
+inputs (); each function takes the parameters
+('lambda1', 'lambda2', 'lambda3') and returns a closure.
+"""
+
+# flake8: noqa
+from math import acos, asin, atan, atan2, cos, cosh, exp, log, pi, sin, sinh, sqrt, tan, tanh  # noqa: F401
+from math import copysign as _copysign  # noqa: F401
+from builtins import float as _float, max as _max, range as _range  # noqa
+
+import numpy as _numpy  # noqa: F401
+
+
+def rates(lambda1, lambda2, lambda3):
+    """dx/dt(x, u) of the reduced Hamel (Euler–Poincaré) equations, on floats; the quaternion's rate keeps its norm."""
+    Lambda1 = lambda1
+    Lambda2 = lambda2
+    Lambda3 = lambda3
+    _z0 = 1/(Lambda2 + Lambda3)
+    _z1 = 1/(Lambda1 + Lambda3)
+    _z2 = 1/(Lambda1 + Lambda2)
+    def rates(_state, _inputs):
+        q_w, q_x, q_y, q_z, Omega1, Omega2, Omega3 = _state
+        _z3 = (1/2)*Omega1
+        _z4 = (1/2)*q_y
+        _z5 = (1/2)*q_z
+        _z6 = (1/2)*Omega2
+        _z7 = (1/2)*Omega3
+        _z8 = Lambda1*Omega3 + Lambda2*Omega3
+        _z9 = Lambda1*Omega2 + Lambda3*Omega2
+        _z10 = Lambda2*Omega1 + Lambda3*Omega1
+        return (-Omega2*_z4 - Omega3*_z5 - _z3*q_x, -Omega2*_z5 + Omega3*_z4 + _z3*q_w, _z3*q_z + _z6*q_w - _z7*q_x, -_z3*q_y + _z6*q_x + _z7*q_w, _z0*(-Omega2*_z8 + Omega3*_z9), _z1*(Omega1*_z8 - Omega3*_z10), _z2*(-Omega1*_z9 + Omega2*_z10))
+    return rates
+
+
+def rates_batch(lambda1, lambda2, lambda3):
+    """rates on the rows of an (n, N) state batch."""
+    Lambda1 = lambda1
+    Lambda2 = lambda2
+    Lambda3 = lambda3
+    _z0 = (Lambda2 + Lambda3)**(-1.0)
+    _z1 = (Lambda1 + Lambda3)**(-1.0)
+    _z2 = (Lambda1 + Lambda2)**(-1.0)
+    def rates_batch(_state, _inputs):
+        _zero = _numpy.zeros(_numpy.shape(_state[0]))
+        q_w, q_x, q_y, q_z, Omega1, Omega2, Omega3 = _state
+        _z3 = (1/2)*Omega1
+        _z4 = (1/2)*q_y
+        _z5 = (1/2)*q_z
+        _z6 = (1/2)*Omega2
+        _z7 = (1/2)*Omega3
+        _z8 = Lambda1*Omega3 + Lambda2*Omega3
+        _z9 = Lambda1*Omega2 + Lambda3*Omega2
+        _z10 = Lambda2*Omega1 + Lambda3*Omega1
+        return (-Omega2*_z4 - Omega3*_z5 - _z3*q_x, -Omega2*_z5 + Omega3*_z4 + _z3*q_w, _z3*q_z + _z6*q_w - _z7*q_x, -_z3*q_y + _z6*q_x + _z7*q_w, _z0*(-Omega2*_z8 + Omega3*_z9), _z1*(Omega1*_z8 - Omega3*_z10), _z2*(-Omega1*_z9 + Omega2*_z10))
+    return rates_batch
+
+
+def rk4_step(lambda1, lambda2, lambda3, _dt):
+    """step(t, state, inputs) -> the state after one RK4 step of dt, the inputs held (the quaternion is not normalised here)."""
+    Lambda1 = lambda1
+    Lambda2 = lambda2
+    Lambda3 = lambda3
+    _z0 = 1/(Lambda2 + Lambda3)
+    _z1 = 1/(Lambda1 + Lambda3)
+    _z2 = 1/(Lambda1 + Lambda2)
+    _half = 0.5 * _dt
+    _sixth = _dt / 6.0
+    def rk4_step(t, _state, _inputs):
+        q_w, q_x, q_y, q_z, Omega1, Omega2, Omega3 = _state
+        _z3 = (1/2)*Omega1
+        _z4 = (1/2)*q_y
+        _z5 = (1/2)*q_z
+        _z6 = (1/2)*Omega2
+        _z7 = (1/2)*Omega3
+        _z8 = Lambda1*Omega3 + Lambda2*Omega3
+        _z9 = Lambda1*Omega2 + Lambda3*Omega2
+        _z10 = Lambda2*Omega1 + Lambda3*Omega1
+        _k1_q_w = -Omega2*_z4 - Omega3*_z5 - _z3*q_x
+        _k1_q_x = -Omega2*_z5 + Omega3*_z4 + _z3*q_w
+        _k1_q_y = _z3*q_z + _z6*q_w - _z7*q_x
+        _k1_q_z = -_z3*q_y + _z6*q_x + _z7*q_w
+        _k1_Omega1 = _z0*(-Omega2*_z8 + Omega3*_z9)
+        _k1_Omega2 = _z1*(Omega1*_z8 - Omega3*_z10)
+        _k1_Omega3 = _z2*(-Omega1*_z9 + Omega2*_z10)
+        _s2_q_w = q_w + _half * _k1_q_w
+        _s2_q_x = q_x + _half * _k1_q_x
+        _s2_q_y = q_y + _half * _k1_q_y
+        _s2_q_z = q_z + _half * _k1_q_z
+        _s2_Omega1 = Omega1 + _half * _k1_Omega1
+        _s2_Omega2 = Omega2 + _half * _k1_Omega2
+        _s2_Omega3 = Omega3 + _half * _k1_Omega3
+        _z3_2 = (1/2)*_s2_Omega1
+        _z4_2 = (1/2)*_s2_q_y
+        _z5_2 = (1/2)*_s2_q_z
+        _z6_2 = (1/2)*_s2_Omega2
+        _z7_2 = (1/2)*_s2_Omega3
+        _z8_2 = Lambda1*_s2_Omega3 + Lambda2*_s2_Omega3
+        _z9_2 = Lambda1*_s2_Omega2 + Lambda3*_s2_Omega2
+        _z10_2 = Lambda2*_s2_Omega1 + Lambda3*_s2_Omega1
+        _k2_q_w = -_s2_Omega2*_z4_2 - _s2_Omega3*_z5_2 - _s2_q_x*_z3_2
+        _k2_q_x = -_s2_Omega2*_z5_2 + _s2_Omega3*_z4_2 + _s2_q_w*_z3_2
+        _k2_q_y = _s2_q_w*_z6_2 - _s2_q_x*_z7_2 + _s2_q_z*_z3_2
+        _k2_q_z = _s2_q_w*_z7_2 + _s2_q_x*_z6_2 - _s2_q_y*_z3_2
+        _k2_Omega1 = _z0*(-_s2_Omega2*_z8_2 + _s2_Omega3*_z9_2)
+        _k2_Omega2 = _z1*(_s2_Omega1*_z8_2 - _s2_Omega3*_z10_2)
+        _k2_Omega3 = _z2*(-_s2_Omega1*_z9_2 + _s2_Omega2*_z10_2)
+        _s3_q_w = q_w + _half * _k2_q_w
+        _s3_q_x = q_x + _half * _k2_q_x
+        _s3_q_y = q_y + _half * _k2_q_y
+        _s3_q_z = q_z + _half * _k2_q_z
+        _s3_Omega1 = Omega1 + _half * _k2_Omega1
+        _s3_Omega2 = Omega2 + _half * _k2_Omega2
+        _s3_Omega3 = Omega3 + _half * _k2_Omega3
+        _z3_3 = (1/2)*_s3_Omega1
+        _z4_3 = (1/2)*_s3_q_y
+        _z5_3 = (1/2)*_s3_q_z
+        _z6_3 = (1/2)*_s3_Omega2
+        _z7_3 = (1/2)*_s3_Omega3
+        _z8_3 = Lambda1*_s3_Omega3 + Lambda2*_s3_Omega3
+        _z9_3 = Lambda1*_s3_Omega2 + Lambda3*_s3_Omega2
+        _z10_3 = Lambda2*_s3_Omega1 + Lambda3*_s3_Omega1
+        _k3_q_w = -_s3_Omega2*_z4_3 - _s3_Omega3*_z5_3 - _s3_q_x*_z3_3
+        _k3_q_x = -_s3_Omega2*_z5_3 + _s3_Omega3*_z4_3 + _s3_q_w*_z3_3
+        _k3_q_y = _s3_q_w*_z6_3 - _s3_q_x*_z7_3 + _s3_q_z*_z3_3
+        _k3_q_z = _s3_q_w*_z7_3 + _s3_q_x*_z6_3 - _s3_q_y*_z3_3
+        _k3_Omega1 = _z0*(-_s3_Omega2*_z8_3 + _s3_Omega3*_z9_3)
+        _k3_Omega2 = _z1*(_s3_Omega1*_z8_3 - _s3_Omega3*_z10_3)
+        _k3_Omega3 = _z2*(-_s3_Omega1*_z9_3 + _s3_Omega2*_z10_3)
+        _s4_q_w = q_w + _dt * _k3_q_w
+        _s4_q_x = q_x + _dt * _k3_q_x
+        _s4_q_y = q_y + _dt * _k3_q_y
+        _s4_q_z = q_z + _dt * _k3_q_z
+        _s4_Omega1 = Omega1 + _dt * _k3_Omega1
+        _s4_Omega2 = Omega2 + _dt * _k3_Omega2
+        _s4_Omega3 = Omega3 + _dt * _k3_Omega3
+        _z3_4 = (1/2)*_s4_Omega1
+        _z4_4 = (1/2)*_s4_q_y
+        _z5_4 = (1/2)*_s4_q_z
+        _z6_4 = (1/2)*_s4_Omega2
+        _z7_4 = (1/2)*_s4_Omega3
+        _z8_4 = Lambda1*_s4_Omega3 + Lambda2*_s4_Omega3
+        _z9_4 = Lambda1*_s4_Omega2 + Lambda3*_s4_Omega2
+        _z10_4 = Lambda2*_s4_Omega1 + Lambda3*_s4_Omega1
+        _k4_q_w = -_s4_Omega2*_z4_4 - _s4_Omega3*_z5_4 - _s4_q_x*_z3_4
+        _k4_q_x = -_s4_Omega2*_z5_4 + _s4_Omega3*_z4_4 + _s4_q_w*_z3_4
+        _k4_q_y = _s4_q_w*_z6_4 - _s4_q_x*_z7_4 + _s4_q_z*_z3_4
+        _k4_q_z = _s4_q_w*_z7_4 + _s4_q_x*_z6_4 - _s4_q_y*_z3_4
+        _k4_Omega1 = _z0*(-_s4_Omega2*_z8_4 + _s4_Omega3*_z9_4)
+        _k4_Omega2 = _z1*(_s4_Omega1*_z8_4 - _s4_Omega3*_z10_4)
+        _k4_Omega3 = _z2*(-_s4_Omega1*_z9_4 + _s4_Omega2*_z10_4)
+        return [q_w + _sixth * (_k1_q_w + 2.0 * (_k2_q_w + _k3_q_w) + _k4_q_w),
+            q_x + _sixth * (_k1_q_x + 2.0 * (_k2_q_x + _k3_q_x) + _k4_q_x),
+            q_y + _sixth * (_k1_q_y + 2.0 * (_k2_q_y + _k3_q_y) + _k4_q_y),
+            q_z + _sixth * (_k1_q_z + 2.0 * (_k2_q_z + _k3_q_z) + _k4_q_z),
+            Omega1 + _sixth * (_k1_Omega1 + 2.0 * (_k2_Omega1 + _k3_Omega1) + _k4_Omega1),
+            Omega2 + _sixth * (_k1_Omega2 + 2.0 * (_k2_Omega2 + _k3_Omega2) + _k4_Omega2),
+            Omega3 + _sixth * (_k1_Omega3 + 2.0 * (_k2_Omega3 + _k3_Omega3) + _k4_Omega3)]
+    return rk4_step
+
+
+def energy(lambda1, lambda2, lambda3):
+    """vᵀ ∂L/∂v − L = T₂ − T₀ + V on the chart."""
+    Lambda1 = lambda1
+    Lambda2 = lambda2
+    Lambda3 = lambda3
+    _z0 = -1/2*Lambda1
+    _z1 = -1/2*Lambda2
+    _z2 = -1/2*Lambda3
+    def energy(_state):
+        _, _, _, _, Omega1, Omega2, Omega3 = _state
+        _z3 = (Omega1*Omega1)
+        _z4 = (Omega2*Omega2)
+        _z5 = (Omega3*Omega3)
+        return Omega1*(Lambda2*Omega1 + Lambda3*Omega1) + Omega2*(Lambda1*Omega2 + Lambda3*Omega2) + Omega3*(Lambda1*Omega3 + Lambda2*Omega3) + _z0*_z4 + _z0*_z5 + _z1*_z3 + _z1*_z5 + _z2*_z3 + _z2*_z4
+    return energy
