@@ -5,7 +5,9 @@ The Euler–Poincaré form (M = ∂l/∂Ω under the pairing (1.10.1)), Manakov'
 with parameter (1.10.6), Q in SO(n) and M skew along the flow, the Manakov integrals
 conserved, Proposition 1.10.1 against an independent integration of the right-invariant
 system (1.10.5), and n = 3 against Euler's equations and against satellite_sim's model
-with the rotor taken out.
+with the rotor taken out. n = 3 is generated (the declaration RIGID_BODY): its rates,
+energy and step against the matrix equations (1.10.2) of MatrixRigidBody, the model of
+the other n and the oracle of n = 3.
 """
 
 import numpy as np
@@ -13,6 +15,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from nh_sim.models import GeneralisedRigidBody, SatelliteRotor
+from nh_sim.models.rigid_body import MatrixRigidBody
 from nh_sim.simulation import Simulation
 
 
@@ -48,6 +51,44 @@ def random_state(rng, n):
 
 def random_lambda(rng, n):
     return tuple(rng.uniform(0.2, 3.0, n))
+
+
+def scaled_difference(a, b):
+    """|a − b| / max(1, |b|), the largest entry (test/test_declared.py's measure)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    assert a.shape == b.shape
+    return float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b))))
+
+
+def test_generated_body_agrees_with_the_matrix_equations():
+    """n = 3 from the declaration (Euler–Poincaré on the quaternion chart) against the
+    matrix equations (1.10.2) at 1000 random states and 50 parameter sets (one Λ_i
+    negative in a fifth of them): the rates (Q', M') and the energy to 1e-12 scaled; one
+    RK4 step (the generated fused step on the chart, then (Q, M) of it, against RK4 on
+    (Q, M) and Q's polar factor: two discretisations, equal to O(h⁵)) of 0.1 ms to 1e-12
+    and of 1 ms to 1e-10."""
+    rng = np.random.default_rng(7)
+    worst = {'rates and energy': 0.0, 'step 0.1 ms': 0.0, 'step 1 ms': 0.0}
+    for _ in range(50):
+        lam = random_lambda(rng, 3)
+        if rng.uniform() < 0.2:  # the text allows one negative Λ_i
+            lam = (-0.5 * min(lam[1], lam[2]), lam[1], lam[2])
+        ours, theirs = body(3, lambda_diagonal=lam), MatrixRigidBody(lambda_diagonal=lam)
+        for _ in range(20):
+            x = random_state(rng, 3)
+            worst['rates and energy'] = max(
+                worst['rates and energy'],
+                scaled_difference(ours.rates(x.tolist(), []), theirs.rates(x, [])),
+                scaled_difference(ours.energy(x.tolist()), theirs.energy(x)))
+            for dt, key in ((1e-4, 'step 0.1 ms'), (1e-3, 'step 1 ms')):
+                a = ours.constrain('dynamic', dt, ours.stepper('dynamic', dt)(
+                    0.0, x.tolist(), []), [])
+                b = theirs.constrain('dynamic', dt, theirs.stepper('dynamic', dt)(0.0, x, []), [])
+                worst[key] = max(worst[key], scaled_difference(a, b))
+    print('n=3 generated against the matrix equations, worst scaled differences: '
+          + ', '.join(f'{key} {value:.1e}' for key, value in worst.items()))
+    assert worst['rates and energy'] <= 1e-12 and worst['step 0.1 ms'] <= 1e-12
+    assert worst['step 1 ms'] <= 1e-10
 
 
 @pytest.mark.parametrize('n', [3, 4, 5])
@@ -241,6 +282,9 @@ def test_states_and_parameters_outside_the_text_are_refused():
 def test_the_family_has_one_class_per_dimension():
     assert GeneralisedRigidBody.of_size(3) is GeneralisedRigidBody
     four = GeneralisedRigidBody.of_size(4)
+    # SO(4) has no chart among the declarations' coordinate kinds: the matrix equations
+    assert issubclass(four, MatrixRigidBody) and not issubclass(four, GeneralisedRigidBody)
+    assert MatrixRigidBody.of_size(3) is GeneralisedRigidBody
     assert len(four.state_names) == 32 and four.state_names[16] == 'M_1_1'
     assert four.parameters[0].default == (1.0, 2.0, 3.0, 4.0)
     assert GeneralisedRigidBody.has_pose() and not four.has_pose()

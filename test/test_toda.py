@@ -1,6 +1,7 @@
 """Oracles of the Toda lattice (Bloch §1.13) against nh_sim.models.TodaLattice.
 
-Hamilton's equations re-derived from H with sympy, the Lax form (1.13.3) of the
+The generated equations of every size against the hand-written ones (test/oracles.py)
+at 1000 random states, Hamilton's equations re-derived from H with sympy, the Lax form (1.13.3) of the
 Flaschka variables (1.13.2), H = 2 tr L², the spectrum of L conserved, the
 explicit solution (1.13.5) and the scattering: the velocities tend to
 −2 × the eigenvalues of L(0), sorted.
@@ -11,6 +12,9 @@ import pytest
 import sympy as sp
 from scipy.linalg import expm
 
+import oracles
+from nh_sim.integrators import dopri5_pair_floats, rk4_step_floats
+from nh_sim.mechanics.systems import TODA_SIZES
 from nh_sim.models import TodaLattice
 from nh_sim.simulation import Simulation
 
@@ -19,6 +23,39 @@ SCATTERING = [-2.0, -0.5, 0.5, 2.0, 1.5, 0.3, -0.2, -1.0]  # config/toda_sim.yam
 
 def lattice(n):
     return TodaLattice.of_size(n)()
+
+
+def scaled_difference(a, b):
+    """|a − b| / max(1, |b|), the largest entry (test/test_declared.py's measure)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    assert a.shape == b.shape
+    return float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b))))
+
+
+@pytest.mark.parametrize('n', TODA_SIZES)
+def test_generated_equations_agree_with_the_hand_written(n):
+    """At 1000 random states (positions spread over ±3, far from the origin too:
+    exp(x_k − x_{k+1}) is generated whole, not as exp(x_k)·exp(−x_{k+1})): the rates,
+    H, the fused RK4 step and the fused Dormand–Prince pair (new state, last stage,
+    error norm) against the hand-written lattice, to 1e-12 scaled."""
+    model, hand = lattice(n), oracles.HandTodaLattice.of_size(n)()
+    field = lambda t, y, v: hand.rates(y, v)  # noqa: E731
+    step, fused = model.stepper('dynamic', 1e-3), model.pair('dynamic', 1e-6, 1e-6)
+    generic = dopri5_pair_floats(field, 1e-6, 1e-6)
+    rng = np.random.default_rng(40 + n)
+    worst = 0.0
+    for i in range(1000):
+        x = np.concatenate([rng.uniform(-3, 3, n) + (800.0 if i % 10 == 0 else 0.0),
+                            rng.normal(size=n)]).tolist()
+        worst = max(worst, scaled_difference(model.rates(x, []), hand.rates(x, [])),
+                    scaled_difference(model.energy(x), hand.energy(x)),
+                    scaled_difference(step(0.0, x, []), rk4_step_floats(field, 0.0, x, [], 1e-3)))
+        k1 = list(hand.rates(x, []))
+        (a, ka, ea), (b, kb, eb) = (pair(0.0, x, [], 0.01, k1) for pair in (fused, generic))
+        worst = max(worst, scaled_difference(a, b), scaled_difference(ka, kb),
+                    abs(ea - eb) / max(eb, 1.0) * 1e-3)  # the norm: to 1e-9
+    print(f'n={n}: worst scaled difference {worst:.1e}')
+    assert worst <= 1e-12
 
 
 @pytest.mark.parametrize('n', [2, 3, 4, 6])
@@ -119,6 +156,7 @@ def test_the_family_has_one_class_per_size_and_refuses_other_sizes():
     assert six.joint_names == tuple(f'particle_{k}' for k in range(1, 7))
     assert not six.has_pose() and six().outputs(np.arange(12.0)).joint_velocities == tuple(
         np.arange(6.0, 12.0))
-    for bad in (1, 65, 4.0, True):
+    assert TodaLattice.size_parameter.high == max(TODA_SIZES) == 8  # a generated module each
+    for bad in (1, 9, 65, 4.0, True):
         with pytest.raises(ValueError, match='particles'):
             TodaLattice.of_size(bad)

@@ -27,6 +27,19 @@ from nh_sim.mechanics.declaration import Declaration
 
 
 def simplified(expression, variables=()):
+    """:func:`_simplified` with every exponential kept whole: sympy's ``cancel`` would
+    split exp(a − b) into exp(a)·exp(−b), which overflows where a − b does not (the Toda
+    lattice's exp(x_k − x_{k+1}) of particles far from the origin)."""
+    expression = sp.sympify(expression)
+    kept = {e: sp.Symbol(f'_exp{i}') for i, e in
+            enumerate(sorted(expression.atoms(sp.exp), key=sp.default_sort_key))}
+    if not kept:
+        return _simplified(expression, variables)
+    back = {symbol: e for e, symbol in kept.items()}
+    return _simplified(expression.xreplace(kept), variables).xreplace(back)
+
+
+def _simplified(expression, variables=()):
     """A compact form: sines and cosines of each angle a replaced by symbols (s_a, c_a),
     the rational function cancelled, numerator and denominator reduced modulo
     s_a² + c_a² = 1 (a unique normal form, so terms that cancel on the circle go) and

@@ -23,16 +23,29 @@ the satellite renormalises its quaternion: Q stays on SO(n). The dimension is th
 size of the family (``dimension``, default 3); ``lambda_diagonal`` can change at run
 time (M is kept, Ω follows). For n = 3 ``odom`` carries the attitude quaternion of Q
 and the body rates ω; other dimensions have no pose.
+
+n = 3 is generated from the declaration ``RIGID_BODY`` (:mod:`nh_sim.mechanics.systems`:
+an attitude with body angular velocities, no constraints, l(Ω) = ½ Σ I_i Ω_i²;
+Euler–Poincaré): :class:`GeneralisedRigidBody` keeps the state (Q, M) of every n and
+steps its chart (the quaternion P of Q, Ω = J⁻¹(M)) with the generated fused RK4 step,
+writing back Q = R(P/|P|) and M = hat(I Ω) after every step (Q kept on SO(3), M skew).
+Other n: :class:`MatrixRigidBody` steps (1.10.2) as written here, in matrices: a
+declaration's attitude is a unit quaternion, which is a chart of SO(3) only (SO(n) for
+n ≠ 3 has no coordinate kind of the declarations). At n = 3 it is the oracle the
+generated equations are checked against (test/test_rigid_body.py).
 """
 
 from __future__ import annotations
 
 import functools
+import math
 
 import numpy as np
 
 from nh_sim.integrators import rk4_step
+from nh_sim.mechanics.systems import RIGID_BODY
 from nh_sim.models.base import Model, Outputs, PhysicalParameter, SizeParameter
+from nh_sim.models.generated import rigid_body as generated
 from nh_sim.rotations import from_matrix
 
 SO_TOLERANCE = 1e-6  # |QᵀQ − I| of an initial state (Q is then projected exactly)
@@ -52,8 +65,9 @@ def lambda_parameter(n: int) -> PhysicalParameter:
         'principal moments are I_1 = Λ_2 + Λ_3, I_2 = Λ_3 + Λ_1, I_3 = Λ_1 + Λ_2 (kg m^2)')
 
 
-class GeneralisedRigidBody(Model):
-    """The free rigid body on SO(n) (1.10.2)."""
+class MatrixRigidBody(Model):
+    """The free rigid body on SO(n) (1.10.2), in matrices: the model of n ≠ 3 (and the
+    oracle of n = 3); the family's n = 3 is :class:`GeneralisedRigidBody`."""
 
     default_integrator = 'dopri5'  # bench/accuracy.py: more accurate and faster
 
@@ -67,6 +81,13 @@ class GeneralisedRigidBody(Model):
     @classmethod
     def sized_attributes(cls, size):
         return {'state_names': body_names(size), 'parameters': (lambda_parameter(size),)}
+
+    @classmethod
+    def of_size(cls, size):
+        """n = 3: the generated :class:`GeneralisedRigidBody`; other n: this class's."""
+        if type(size) is int and size == 3:
+            return GeneralisedRigidBody
+        return super().of_size(size)
 
     @classmethod
     def consistency_problem(cls, values):
@@ -167,3 +188,62 @@ class GeneralisedRigidBody(Model):
                        linear_velocity=(0.0, 0.0, 0.0),
                        angular_velocity=(float(omega[2, 1]), float(omega[0, 2]),
                                          float(omega[1, 0])))
+
+
+_ATTITUDE = RIGID_BODY.attitudes[0]  # RIGID_BODY's state, the chart: (P, Ω)
+
+
+class GeneralisedRigidBody(MatrixRigidBody):
+    """n = 3, generated from ``RIGID_BODY``; the state (Q, M) as for every n."""
+
+    def __init__(self, **values) -> None:
+        super().__init__(**values)
+        lam = self.lambda_diagonal
+        object.__setattr__(self, '_bound', tuple(lam))
+        object.__setattr__(self, '_chart_rates', generated.rates(*lam))
+        object.__setattr__(self, '_chart_energy', generated.energy(*lam))
+        # the principal moments I_i = Λ_j + Λ_k: m = I Ω, M = hat(m) (§1.10, n = 3)
+        object.__setattr__(self, '_inertia', (lam[1] + lam[2], lam[2] + lam[0],
+                                              lam[0] + lam[1]))
+
+    def chart(self, x) -> list:
+        """(P, Ω) of the state: P the unit quaternion of Q (Shepperd's method), Ω = I⁻¹ m
+        with m = (M_32, M_13, M_21) of M's skew part."""
+        i1, i2, i3 = self._inertia
+        return [*from_matrix((x[0:3], x[3:6], x[6:9])), 0.5 * (x[16] - x[14]) / i1,
+                0.5 * (x[11] - x[15]) / i2, 0.5 * (x[12] - x[10]) / i3]
+
+    def state_of(self, chart) -> list:
+        """The state (Q, M) of the chart (P, Ω): Q = R(P/|P|), M = hat(I Ω)."""
+        w, x, y, z, o1, o2, o3 = chart
+        norm = math.sqrt(w * w + x * x + y * y + z * z)
+        i1, i2, i3 = self._inertia
+        m1, m2, m3 = i1 * o1, i2 * o2, i3 * o3
+        return [*_ATTITUDE.matrix_of((w / norm, x / norm, y / norm, z / norm)),
+                0.0, -m3, m2, m3, 0.0, -m1, -m2, m1, 0.0]
+
+    def rates(self, x, u):
+        """The generated Ω' (Euler–Poincaré) as M' = hat(I Ω'), and Q' = QΩ̂ (the body
+        angular velocity's kinematics: row i of Q' is row i of Q × Ω)."""
+        chart = self.chart(x)
+        *_, d1, d2, d3 = self._chart_rates(chart, u)
+        o1, o2, o3 = chart[4:]
+        i1, i2, i3 = self._inertia
+        m1, m2, m3 = i1 * d1, i2 * d2, i3 * d3
+        q_dot = []
+        for a, b, c in (x[0:3], x[3:6], x[6:9]):
+            q_dot += [b * o3 - c * o2, c * o1 - a * o3, a * o2 - b * o1]
+        return (*q_dot, 0.0, -m3, m2, m3, 0.0, -m1, -m2, m1, 0.0)
+
+    def stepper(self, mode, dt):
+        """The generated fused RK4 step on the chart, from and back to (Q, M)."""
+        step = generated.rk4_step(*self._bound, float(dt))
+        return lambda t, x, command: self.state_of(step(t, self.chart(x), command))
+
+    def constrain(self, mode, t, x, command):
+        """Q onto SO(3) through its quaternion, M onto its skew part: (Q, M) of its chart."""
+        return self.state_of(self.chart(x))
+
+    def energy(self, x):
+        """½ Σ I_i Ω_i² (generated), = l(Ω) = −¼ tr(ΩM)."""
+        return self._chart_energy(self.chart(x))

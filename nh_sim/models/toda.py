@@ -17,56 +17,54 @@ As t → ∞ the a_k vanish (the particles separate), L tends to the diagonal of
 eigenvalues, so the velocities tend to −2 × the eigenvalues of L(0), in increasing
 order along the lattice (particle 1 slowest): the scattering of the lattice.
 
-The number of particles is the size of the family (``particles``, default 4):
-``TodaLattice`` is the lattice of 4, ``TodaLattice.of_size(n)`` that of n. No
-inputs, no pose: the joint ``particle_k`` reports x_k and y_k.
+The equations are generated from the declarations ``toda(n)``
+(:mod:`nh_sim.mechanics.systems`: the Lagrangian ½ Σ x_k'² − Σ exp(x_k − x_{k+1}), the
+speeds y_k = x_k'), one module per size n in ``TODA_SIZES`` (2 … 8): the number of
+particles is the size of the family (``particles``, default 4), ``TodaLattice`` is the
+lattice of 4, ``TodaLattice.of_size(n)`` that of n. A module of n particles has
+O(n²) lines (its linearisation and DLA step) and takes O(n) s to derive, so the sizes
+are those the generated folder ships (test/test_toda.py checks them against the
+hand-written equations of test/oracles.py). No inputs, no pose: the joint
+``particle_k`` reports x_k and y_k.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from nh_sim.models.base import Model, Outputs, SizeParameter
+from nh_sim.mechanics.systems import TODA, TODA_SIZES
+from nh_sim.models.base import Outputs, SizeParameter
+from nh_sim.models.declared import DeclaredModel
+from nh_sim.models.generated import toda_2, toda_3, toda_4, toda_5, toda_6, toda_7, toda_8
+
+GENERATED = dict(zip(TODA_SIZES, (toda_2, toda_3, toda_4, toda_5, toda_6, toda_7, toda_8)))
+DECLARATIONS = dict(zip(TODA_SIZES, TODA))
 
 
 def lattice_names(particles: int) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(state_names, joint_names) of a lattice of ``particles``."""
-    numbers = range(1, particles + 1)
-    return (tuple(f'x_{k}' for k in numbers) + tuple(f'y_{k}' for k in numbers),
-            tuple(f'particle_{k}' for k in numbers))
+    return (DECLARATIONS[particles].state_names,
+            tuple(f'particle_{k}' for k in range(1, particles + 1)))
 
 
-class TodaLattice(Model):
+class TodaLattice(DeclaredModel):
     """n particles on a line with exponential nearest-neighbour repulsion (1.13.1)."""
 
     default_integrator = 'dopri5'  # bench/accuracy.py: more accurate and faster
 
     name = 'toda'
-    size_parameter = SizeParameter('particles', 4, 2, 64,
-                                   'n: the number of particles of the lattice')
+    size_parameter = SizeParameter('particles', 4, min(TODA_SIZES), max(TODA_SIZES),
+                                   'n: the number of particles of the lattice (a generated '
+                                   'module per size)')
     size = size_parameter.default
+    declaration, generated = DECLARATIONS[size], GENERATED[size]
     state_names, joint_names = lattice_names(size)
 
     @classmethod
     def sized_attributes(cls, size):
         state_names, joint_names = lattice_names(size)
-        return {'state_names': state_names, 'joint_names': joint_names}
-
-    def rates(self, x, u):
-        """(1.13.1): x_k' = y_k, y_k' = exp(x_{k−1} − x_k) − exp(x_k − x_{k+1})."""
-        n = self.size
-        pushes = [math.exp(x[k] - x[k + 1]) for k in range(n - 1)]  # on k+1 forward, k back
-        forces = [(pushes[k - 1] if k > 0 else 0.0) - (pushes[k] if k < n - 1 else 0.0)
-                  for k in range(n)]
-        return (*x[n:], *forces)
-
-    def energy(self, x):
-        """H of §1.13: kinetic ½ Σ y_k² plus Σ exp(x_k − x_{k+1})."""
-        n = self.size
-        return 0.5 * sum(v * v for v in x[n:]) + sum(math.exp(x[k] - x[k + 1])
-                                                      for k in range(n - 1))
+        return {'state_names': state_names, 'joint_names': joint_names,
+                'declaration': DECLARATIONS[size], 'generated': GENERATED[size]}
 
     def flaschka(self, x) -> tuple[np.ndarray, np.ndarray]:
         """(a_1 … a_{n−1}, b_1 … b_n) of (1.13.2)."""
