@@ -36,7 +36,9 @@ from scipy.integrate import solve_ivp
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, SatelliteRotor,
                            UnicycleRotor, VerticalDisk)
 from nh_sim.integrators import DEFAULT_TOLERANCE
+from nh_sim.models.rigid_body import GeneralisedRigidBody, MatrixRigidBody
 from nh_sim.models.rolling_ball import RollingBall
+from nh_sim.models.toda import TodaLattice
 from nh_sim.simulation import Simulation
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
@@ -55,6 +57,10 @@ CASES = [  # (model, today's hand-written model, initial state)
     (SatelliteRotor(), oracles.HandSatelliteRotor(), [1, 0, 0, 0, 0.3, -0.2, 0.5, 0, 0.7]),
     (RollingBall(inertia=(0.003, 0.004, 0.005)), RollingBall(inertia=(0.003, 0.004, 0.005)),
      [0, 0, 1, 0, 0, 0, 2.0, 1.0, 5.0]),  # new: no hand-written model before it
+    # config/rigid_body_sim.yaml; before: the matrix equations (1.10.2), numpy RK4 + polar
+    (GeneralisedRigidBody(), MatrixRigidBody(),
+     [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -0.03, 4.0, 0.03, 0, -0.05, -4.0, 0.05, 0]),
+    (TodaLattice(), oracles.HandTodaLattice(), [-2.0, -0.5, 0.5, 2.0, 1.5, 0.3, -0.2, -1.0]),
 ]
 
 
