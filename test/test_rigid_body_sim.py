@@ -83,9 +83,14 @@ def test_three_dimensions_on_odom_agree_with_the_satellite_without_rotor(sims, p
                             m.twist.twist.angular.z]) for m in (a, b))
         worst = max(worst, min(np.max(np.abs(qa - qb)), np.max(np.abs(qa + qb))),
                     np.max(np.abs(wa - wb)))
+    horizon = stamp_seconds(common[-1][0])
     print(f'rigid_body_sim (n = 3) against satellite_sim without rotor, '
-          f'{len(common)} stamps up to t={stamp_seconds(common[-1][0]):.1f} s: {worst:.1e}')
-    assert worst < 1e-9
+          f'{len(common)} stamps up to t={horizon:.1f} s: {worst:.1e}')
+    # two discretisations (quaternion and rates of each model's own chart) of a spin near
+    # the unstable middle axis: their rounding-level difference grows along the orbit
+    # (in-process, dopri5 at 1e-12: 2e-14 at 30 s, 4e-11 at 60 s, 7e-10 at 300 s; the
+    # module's nodes may be far on when this test runs on a loaded machine)
+    assert worst < 1e-9 * max(1.0, horizon / 60.0) ** 2
     assert ours[-1].header.frame_id == 'odom' and ours[-1].child_frame_id == 'base_link'
 
 
