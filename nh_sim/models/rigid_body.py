@@ -17,8 +17,8 @@ Euler's equations m' = m × ω with I_1 = Λ_2 + Λ_3, I_2 = Λ_3 + Λ_1, I_3 = 
 
 State: Q row-major (``Q_i_j``), then the full matrix M row-major (``M_i_j``): M is
 skew, and the integration keeps it so (the flow's linear invariant, which RK4
-preserves), so skewness is an observable check, not an assumption. One RK4 step on
-(Q, M), then Q is replaced by its polar factor (the nearest orthogonal matrix), as
+preserves), so skewness is an observable check, not an assumption (n ≠ 3). One RK4 step
+on (Q, M), then Q is replaced by its polar factor (the nearest orthogonal matrix), as
 the satellite renormalises its quaternion: Q stays on SO(n). The dimension is the
 size of the family (``dimension``, default 3); ``lambda_diagonal`` can change at run
 time (M is kept, Ω follows). For n = 3 ``odom`` carries the attitude quaternion of Q
