@@ -1,9 +1,9 @@
 """Oracles of the Toda lattice (Bloch §1.13) against nh_sim.models.TodaLattice.
 
 The generated equations of every size against the hand-written ones (test/oracles.py)
-at 1000 random states, Hamilton's equations re-derived from H with sympy, the Lax form (1.13.3) of the
-Flaschka variables (1.13.2), H = 2 tr L², the spectrum of L conserved, the
-explicit solution (1.13.5) and the scattering: the velocities tend to
+at 1000 random states, Hamilton's equations re-derived from H with sympy, the Lax
+form (1.13.3) of the Flaschka variables (1.13.2), H = 2 tr L², the spectrum of L
+conserved, the explicit solution (1.13.5) and the scattering: the velocities tend to
 −2 × the eigenvalues of L(0), sorted.
 """
 
