@@ -37,6 +37,7 @@ from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, Satellite
                            UnicycleRotor, VerticalDisk)
 from nh_sim.integrators import DEFAULT_TOLERANCE
 from nh_sim.models.rigid_body import GeneralisedRigidBody, MatrixRigidBody
+from nh_sim.models.toda import LongTodaLattice
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.models.toda import TodaLattice
 from nh_sim.simulation import Simulation
@@ -60,7 +61,7 @@ CASES = [  # (model, today's hand-written model, initial state)
     # config/rigid_body_sim.yaml; before: the matrix equations (1.10.2), numpy RK4 + polar
     (GeneralisedRigidBody(), MatrixRigidBody(),
      [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -0.03, 4.0, 0.03, 0, -0.05, -4.0, 0.05, 0]),
-    (TodaLattice(), oracles.HandTodaLattice(), [-2.0, -0.5, 0.5, 2.0, 1.5, 0.3, -0.2, -1.0]),
+    (TodaLattice(), LongTodaLattice(), [-2.0, -0.5, 0.5, 2.0, 1.5, 0.3, -0.2, -1.0]),
 ]
 
 

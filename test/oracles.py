@@ -18,7 +18,6 @@ from nh_sim.models.base import (AttitudeState, Model, Outputs, PhysicalParameter
 from nh_sim.models.base import cos as cosine
 from nh_sim.models.base import sin as sine
 from nh_sim.models.declared import declared_parameters
-from nh_sim.models.base import SizeParameter
 
 MIN_JOINT_ARM_FRACTION = 0.05
 FALL_TILT = math.pi / 2 - 0.02
@@ -594,33 +593,3 @@ class HandSatelliteRotor(AttitudeState, Model):
                        linear_velocity=(0.0, 0.0, 0.0),
                        angular_velocity=(float(x[4]), float(x[5]), float(x[6])),
                        joint_positions=(float(x[7]),), joint_velocities=(float(x[8]),))
-
-
-class HandTodaLattice(Model):
-    """The hand-written Toda lattice (§1.13, (1.13.1)): n particles, unit masses,
-    H = ½ Σ y_k² + Σ exp(x_k − x_{k+1}); state [x_1 … x_n, y_1 … y_n]."""
-
-    name = 'toda'
-    size_parameter = SizeParameter('particles', 4, 2, 64, 'n: the number of particles')
-    size = size_parameter.default
-    state_names = tuple(f'x_{k}' for k in range(1, 5)) + tuple(f'y_{k}' for k in range(1, 5))
-
-    @classmethod
-    def sized_attributes(cls, size):
-        numbers = range(1, size + 1)
-        return {'state_names': tuple(f'x_{k}' for k in numbers)
-                + tuple(f'y_{k}' for k in numbers)}
-
-    def rates(self, x, u):
-        """(1.13.1): x_k' = y_k, y_k' = exp(x_{k−1} − x_k) − exp(x_k − x_{k+1})."""
-        n = self.size
-        pushes = [math.exp(x[k] - x[k + 1]) for k in range(n - 1)]  # on k+1 forward, k back
-        forces = [(pushes[k - 1] if k > 0 else 0.0) - (pushes[k] if k < n - 1 else 0.0)
-                  for k in range(n)]
-        return (*x[n:], *forces)
-
-    def energy(self, x):
-        """H of §1.13: kinetic ½ Σ y_k² plus Σ exp(x_k − x_{k+1})."""
-        n = self.size
-        return 0.5 * sum(v * v for v in x[n:]) + sum(math.exp(x[k] - x[k + 1])
-                                                      for k in range(n - 1))

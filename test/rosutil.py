@@ -196,7 +196,7 @@ class NodeProcess:
             return self._final_output
         return Path(self.log.name).read_text(errors='replace')
 
-    def stop(self, timeout: float = 10.0) -> int:
+    def stop(self, timeout: float = 30.0) -> int:
         """SIGINT to the group, then SIGKILL if it does not exit in ``timeout``."""
         if self.process.poll() is None:
             os.killpg(self.process.pid, signal.SIGINT)

@@ -16,6 +16,7 @@ import oracles
 from nh_sim.integrators import dopri5_pair_floats, rk4_step_floats
 from nh_sim.mechanics.systems import TODA_SIZES
 from nh_sim.models import TodaLattice
+from nh_sim.models.toda import LongTodaLattice
 from nh_sim.simulation import Simulation
 
 SCATTERING = [-2.0, -0.5, 0.5, 2.0, 1.5, 0.3, -0.2, -1.0]  # config/toda_sim.yaml
@@ -38,7 +39,7 @@ def test_generated_equations_agree_with_the_hand_written(n):
     exp(x_k − x_{k+1}) is generated whole, not as exp(x_k)·exp(−x_{k+1})): the rates,
     H, the fused RK4 step and the fused Dormand–Prince pair (new state, last stage,
     error norm) against the hand-written lattice, to 1e-12 scaled."""
-    model, hand = lattice(n), oracles.HandTodaLattice.of_size(n)()
+    model, hand = lattice(n), LongTodaLattice.of_size(n)()
     field = lambda t, y, v: hand.rates(y, v)  # noqa: E731
     step, fused = model.stepper('dynamic', 1e-3), model.pair('dynamic', 1e-6, 1e-6)
     generic = dopri5_pair_floats(field, 1e-6, 1e-6)
@@ -156,7 +157,11 @@ def test_the_family_has_one_class_per_size_and_refuses_other_sizes():
     assert six.joint_names == tuple(f'particle_{k}' for k in range(1, 7))
     assert not six.has_pose() and six().outputs(np.arange(12.0)).joint_velocities == tuple(
         np.arange(6.0, 12.0))
-    assert TodaLattice.size_parameter.high == max(TODA_SIZES) == 8  # a generated module each
-    for bad in (1, 9, 65, 4.0, True):
+    assert max(TODA_SIZES) == 8 and TodaLattice.size_parameter.high == 64
+    assert not issubclass(TodaLattice.of_size(8), LongTodaLattice)  # a generated module each
+    long = TodaLattice.of_size(64)  # beyond them: (1.13.1) written out
+    assert issubclass(long, LongTodaLattice) and long is TodaLattice.of_size(64)
+    assert long.state_names[-1] == 'y_64' and long.joint_names[-1] == 'particle_64'
+    for bad in (1, 65, 4.0, True):
         with pytest.raises(ValueError, match='particles'):
             TodaLattice.of_size(bad)
