@@ -1,7 +1,8 @@
 """The generated module of a declaration with attitudes (:mod:`nh_sim.mechanics.attitude`).
 
 The same closures as the other declared systems where they mean the same thing: the
-rates (floats and batches), the fused RK4 step and the energy vᵀp − L. The discrete
+rates (floats and batches), the fused RK4 step, the fused Dormand–Prince 5(4) pair
+(``dopri5_pair``) and the energy vᵀp − L. The discrete
 Lagrange–d'Alembert step, the kinematic mode and the terms in (q, q') are not
 generated: the velocities of an attitude are not the derivatives of its coordinates.
 """
@@ -10,7 +11,7 @@ from __future__ import annotations
 
 import types
 
-from nh_sim.mechanics.generate import Module, _tuple
+from nh_sim.mechanics.generate import Module, _tuple, embedded_pair
 
 
 class AttitudeModule(Module):
@@ -28,6 +29,7 @@ class AttitudeModule(Module):
                                         parameters=eq.parameters)
         self.rk4('rk4_step', 'step(t, state, inputs) -> the state after one RK4 step of dt, the '
                  'inputs held (the quaternion is not normalised here).', [])
+        embedded_pair(self, 'dopri5_pair', [])  # the fused Dormand–Prince 5(4) step, likewise
         self.eq = eq
         self.closure('energy', 'vᵀ ∂L/∂v − L = T₂ − T₀ + V on the chart.', [x], [eq.energy],
                      lambda o: o[0])
