@@ -54,3 +54,38 @@ class LagrangeDalembert:
         right = np.concatenate([rest.ravel(), -a_dot_qdot.ravel()])
         solution = np.linalg.solve(block, right)
         return solution[:n], solution[n:]
+
+
+class AffineLagrangeDalembert:
+    """q'' of d/dt ∂L/∂q' − ∂L/∂q = Q + Aᵀλ with affine, time-dependent constraints
+    C(q, q', t) = A(q, t) q' + b(q, t) = 0: differentiated along the motion,
+    A q'' + (∂C/∂q) q' + ∂C/∂t = 0 (L and Q free of t)."""
+
+    def __init__(self, lagrangian, q, qdot, constraints, time, forces=None, symbols=()):
+        n = len(q)
+        q, qdot = sp.Matrix(q), sp.Matrix(qdot)
+        forces = sp.zeros(n, 1) if forces is None else sp.Matrix(forces)
+        momentum = sp.Matrix([sp.diff(lagrangian, v) for v in qdot])
+        mass = momentum.jacobian(qdot)
+        rest = forces - momentum.jacobian(q) * qdot + sp.Matrix(
+            [sp.diff(lagrangian, c) for c in q])
+        c = sp.Matrix(constraints)
+        a = c.jacobian(qdot)
+        drift = c.jacobian(q) * qdot + sp.diff(c, time)
+        arguments = [*symbols, time, *q, *qdot]
+        self._functions = [sp.lambdify(arguments, expression, 'numpy')
+                           for expression in (mass, rest, a, drift)]
+        self.n, self.k = n, a.shape[0]
+
+    def __call__(self, symbol_values, t, q, qdot):
+        """(q'', λ) at the given numbers."""
+        arguments = [*symbol_values, t, *q, *qdot]
+        mass, rest, a, drift = (np.atleast_2d(np.array(f(*arguments), dtype=float))
+                                for f in self._functions)
+        n, k = self.n, self.k
+        block = np.zeros((n + k, n + k))
+        block[:n, :n] = mass
+        block[:n, n:] = -a.T
+        block[n:, :n] = a
+        solution = np.linalg.solve(block, np.concatenate([rest.ravel(), -drift.ravel()]))
+        return solution[:n], solution[n:]

@@ -13,8 +13,11 @@ integrator's error.
 
 The velocities v of an :class:`AttitudeDeclaration` are the ordinary q' and the
 angular velocities; T(q, v) may have terms of degree 2, 1 and 0 in v (gyroscopic,
-rotating frames); each constraint is affine, A(q) v + b(q) = 0. The equations are
-derived by :mod:`nh_sim.mechanics.derive_attitude`.
+rotating frames); each constraint is affine, A(q) v + b(q) = 0. A ``timed``
+declaration's expressions may use the time ``t`` (A(q, t) v + b(q, t) = 0, a plate
+turning at a rate Ω̃(t)): its state ends with t itself (t' = 1), so that every generated
+closure is a function of the state alone. The equations are derived by
+:mod:`nh_sim.mechanics.derive_attitude`.
 """
 
 
@@ -74,6 +77,7 @@ class AttitudeDeclaration(Declaration):
 
     attitudes: tuple[Attitude, ...] = ()
     order: tuple[str, ...] = ()  # the state's names in another order (default: as above)
+    timed: bool = False  # the expressions may use t; the state ends with t (t' = 1)
 
     @property
     def velocities(self) -> tuple[str, ...]:
@@ -86,8 +90,10 @@ class AttitudeDeclaration(Declaration):
 
     @property
     def chart_names(self) -> tuple[str, ...]:
-        """The coordinates, the quaternions, the speeds: the state in the derivation's order."""
-        return self.coordinates + self.quaternions + tuple(name for name, _ in self.speeds)
+        """The coordinates, the quaternions, the speeds (and t if ``timed``): the state in
+        the derivation's order."""
+        return self.coordinates + self.quaternions + tuple(name for name, _ in self.speeds) \
+            + (('t',) if self.timed else ())
 
     @property
     def state_names(self) -> tuple[str, ...]:

@@ -16,7 +16,15 @@ that the generated code computes R once) and written in the quaternion at the en
 "energy" is vᵀ p − L = T₂ − T₀ + V: conserved by a time-independent system with
 linear constraints; an affine constraint does work on it (the power of the reaction,
 −λ·b), so for the ball on a turning plate it is the kinetic energy in the inertial
-frame, which changes (the ball reports its conserved quantities itself).
+frame, which changes (the ball reports its conserved quantities itself). Along the
+motion
+
+    dE/dt = Σ u_i w_i − v·∂𝓡/∂v + F_c·v − ∂L/∂t,   F_c = Aᵀλ = M B s' + D p − (the forces),
+
+and F_c·v = F_c·v₀ (Bᵀ F_c = 0): ``constraint_power`` is F_c·v₀ − ∂L/∂t, the power
+of the constraints' reaction and of the explicit time (0 for linear, time-independent
+constraints and Lagrangian). A ``timed`` declaration's expressions may use t; D p then
+holds ∂p/∂t at fixed (q, s).
 """
 
 from __future__ import annotations
@@ -59,17 +67,26 @@ class AttitudeEquations:
     reduced_force: sp.Matrix
     accelerations: list
     energy: object
+    kinetic_energy: object = 0   # T on the chart
+    input_power: object = 0      # Σ u_i w_i on the chart
+    constraint_power: object = 0  # F_c·v₀ − ∂L/∂t on the chart (module docstring)
 
     @property
     def state(self) -> list:
         """q + speeds, in the declaration's ``state_names`` order."""
-        chart = dict(zip(self.declaration.chart_names, self.q + self.speeds))
+        chart = dict(zip(self.declaration.chart_names, self.q + self.speeds + self.clock))
         return [chart[name] for name in self.declaration.state_names]
+
+    @property
+    def clock(self) -> list:
+        """[t] of a ``timed`` declaration (the state's last entry), else []."""
+        return [sp.Symbol('t', real=True)] if self.declaration.timed else []
 
     @property
     def rates(self) -> list:
         """dx/dt of ``state``."""
-        chart = dict(zip(self.declaration.chart_names, Equations.rates.fget(self)))
+        chart = dict(zip(self.declaration.chart_names,
+                         Equations.rates.fget(self) + [sp.Integer(1)] * len(self.clock)))
         return [chart[name] for name in self.declaration.state_names]
 
 
@@ -99,7 +116,8 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
     parse, symbols = parser(
         dataclasses.replace(declaration, definitions=definitions + declaration.definitions),
         extra=declaration.quaternions + tuple(e for a in declaration.attitudes
-                                              for e in a.entries))
+                                              for e in a.entries)
+        + (('t',) if declaration.timed else ()))
     ordinary = [symbols[c] for c in declaration.coordinates]
     quaternions = [[symbols[c] for c in a.quaternion] for a in declaration.attitudes]
     q = ordinary + [c for quaternion in quaternions for c in quaternion]
@@ -176,8 +194,10 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
     force -= sp.Matrix([sp.diff(rayleigh, velocity) for velocity in v])
     force = force.xreplace(chart_values)
     chart_momentum = momentum.xreplace(chart_values)
+    clock = [symbols['t']] if declaration.timed else []
     transport = sp.Matrix([sum((chart_values[v[j]] * along(entry, j) for j in range(n)),
-                               sp.Integer(0)) for entry in chart_momentum])
+                               sp.Integer(0)) + sum((sp.diff(entry, c) for c in clock),
+                                                    sp.Integer(0)) for entry in chart_momentum])
     reduced_mass = (basis.T * mass * basis).applyfunc(sp.expand)
     reduced_force = basis.T * (force - transport)
     accelerations = solve_symmetric(reduced_mass, reduced_force, lambda e: e)
@@ -187,14 +207,24 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
         velocity += [sum((chart_values[v[j]] * fields[j][c] for j in indices), sp.Integer(0))
                      for c in quaternion]
     energy = ((sp.Matrix(v).T * momentum)[0] - lagrangian).xreplace(chart_values)
+    kinetic_energy = kinetic.xreplace(chart_values)
+    input_power = (sp.Matrix(v).T * works.T * sp.Matrix(inputs))[0].xreplace(chart_values) \
+        if inputs else sp.Integer(0)
+    reaction = mass.xreplace(chart_values) * basis * sp.Matrix(accelerations) + transport \
+        - force  # F_c = Aᵀλ
+    offset = on_chart.xreplace({s: 0 for s in speeds})  # v₀
+    constraint_power = (reaction.T * offset)[0] - sum(
+        (sp.diff(lagrangian, c) for c in clock), sp.Integer(0)).xreplace(chart_values)
 
     def of_quaternion(expressions):
         return [sp.sympify(e).xreplace(on_quaternion) for e in expressions]
 
-    velocity, accelerations, (energy,) = (of_quaternion(e) for e in
-                                          (velocity, accelerations, [energy]))
+    velocity, accelerations, (energy, kinetic_energy, input_power, constraint_power) = (
+        of_quaternion(e) for e in (velocity, accelerations,
+                                   [energy, kinetic_energy, input_power, constraint_power]))
     reduced_mass, reduced_force = (sp.Matrix(m.shape[0], m.shape[1], of_quaternion(m))
                                    for m in (reduced_mass, reduced_force))
     return AttitudeEquations(declaration, q, v, speeds, parameters, inputs, mass, constraint,
                              affine, chart, on_chart, velocity, reduced_mass,
-                             reduced_force, accelerations, energy)
+                             reduced_force, accelerations, energy, kinetic_energy,
+                             input_power, constraint_power)

@@ -593,7 +593,8 @@ def generate(declaration: Declaration, extra=None, origin: str | None = None) ->
     names = [*declaration.coordinates, *(p.symbol for p in declaration.parameters),
              *(p.name for p in declaration.parameters), *declaration.state_names,
              *(f'u_{name}' for name in declaration.input_names)]
-    clashes = sorted({n for n in names if reserved(n)})
+    clock = ('t',) if getattr(declaration, 'timed', False) else ()  # a timed state's t
+    clashes = sorted({n for n in names if reserved(n) and n not in clock})
     if clashes:
         raise ValueError(f'{declaration.name}: the names {clashes} are reserved by the '
                          'generated code')

@@ -44,6 +44,7 @@ from pathlib import Path
 import yaml
 
 from nh_sim.mechanics import expressions
+from nh_sim.mechanics.attitude import FRAMES, Attitude, AttitudeDeclaration
 from nh_sim.mechanics.declaration import Declaration, Parameter
 
 TWIST_SYMBOLS = {'linear_x': 'linear.x', 'linear_y': 'linear.y', 'linear_z': 'linear.z',
@@ -53,7 +54,8 @@ POSE_FIELDS = ('x', 'y', 'yaw')
 MODES = ('dynamic', 'kinematic', 'prescribed')
 KEYS = ('name', 'title', 'coordinates', 'parameters', 'kinetic', 'potential', 'dissipation',
         'constraints', 'speeds', 'inputs', 'definitions', 'odometry', 'joints', 'kinematic',
-        'modes', 'prescribed')
+        'modes', 'prescribed', 'attitudes')
+ATTITUDE_KEYS = ('frame', 'quaternion', 'matrix', 'body', 'spatial')
 REQUIRED = ('coordinates', 'kinetic', 'speeds')
 PARAMETER_KEYS = ('symbol', 'default', 'range', 'unit', 'meaning', 'note')
 
@@ -188,6 +190,36 @@ def _parameter(reader: _Reader, name: str, node) -> Parameter:
                      reader.scalar(fields['unit'][1], f'the unit of {name}'), meaning, note)
 
 
+def _attitude(reader: _Reader, node, index: int) -> Attitude:
+    """One entry of ``attitudes``: its frame and names (defaults those of
+    :class:`~nh_sim.mechanics.attitude.Attitude`)."""
+    fields, default = {}, Attitude()
+    for key, key_node, value in reader.mapping(node, f'attitude {index + 1}'):
+        if key not in ATTITUDE_KEYS:
+            reader.fail(key_node, f'unknown field {key!r} of attitude {index + 1} '
+                        f'(known: {list(ATTITUDE_KEYS)})')
+        if key == 'frame':
+            frame = reader.scalar(value, 'the frame')
+            if frame not in FRAMES:
+                reader.fail(value, f'the frame of attitude {index + 1} is one of '
+                            f'{list(FRAMES)}, not {frame!r}')
+            fields[key] = frame
+        elif key == 'matrix':
+            fields[key] = reader.name(value, 'the rotation matrix\'s name')
+        else:
+            names = reader.sequence(value, f'the {key} names of attitude {index + 1}')
+            size = len(getattr(default, key))
+            if len(names) != size:
+                reader.fail(value, f'the {key} names of attitude {index + 1} are {size} '
+                            'names')
+            fields[key] = tuple(reader.name(n, f'a {key} name') for n in names)
+    return Attitude(**fields)
+
+
+def _uses_time(texts) -> bool:
+    return any(expressions.TIME in identifiers(text) for text in texts)
+
+
 def load(path, reserved_parameters=()) -> SystemFile:
     """Read and check the structure of the system file ``path`` (no sympy).
 
@@ -237,8 +269,9 @@ def load(path, reserved_parameters=()) -> SystemFile:
     for node in reader.sequence(sections['coordinates'][1], 'coordinates'):
         coordinates.append(reader.name(node, 'a coordinate'))
         reader.lines['coordinates', coordinates[-1]] = node.start_mark.line + 1
-    if not coordinates:
-        reader.fail(sections['coordinates'][1], 'at least one coordinate is needed')
+    if not coordinates and 'attitudes' not in sections:
+        reader.fail(sections['coordinates'][1], 'at least one coordinate (or an attitude) is '
+                    'needed')
     parameters = []
     for key, key_node, value in items('parameters', 'parameters'):
         reader.name(key_node, 'a parameter')
@@ -262,12 +295,25 @@ def load(path, reserved_parameters=()) -> SystemFile:
     speeds = named_expressions('speeds', 'a speed')
     inputs = named_expressions('inputs', 'an input')
     definitions = named_expressions('definitions', 'a definition')
-    declaration = Declaration(
+    fields = dict(
         name=name, title=title, coordinates=tuple(coordinates), parameters=tuple(parameters),
         kinetic=expression('kinetic'), speeds=speeds, potential=expression('potential'),
         constraints=tuple(constraints), inputs=inputs,
-        dissipation=expression('dissipation'), definitions=definitions,
-        prescribed=_prescribed(path, reader, named_expressions, coordinates, speeds, inputs))
+        dissipation=expression('dissipation'), definitions=definitions)
+    attitudes = tuple(_attitude(reader, node, i) for i, node in enumerate(
+        reader.sequence(sections['attitudes'][1], 'attitudes'))) if 'attitudes' in sections \
+        else ()
+    timed = _uses_time([fields['kinetic'], fields['potential'], fields['dissipation'],
+                        *constraints, *(t for _, t in (*speeds, *inputs, *definitions))])
+    if attitudes or timed:  # Hamel's equations (nh_sim.mechanics.derive_attitude)
+        for key in ('kinematic', 'prescribed'):
+            if key in sections:
+                reader.fail(sections[key][0], f'the section {key} is not available with '
+                            'attitudes or the time t in the mechanics')
+        declaration = AttitudeDeclaration(**fields, attitudes=attitudes, timed=timed)
+    else:
+        declaration = Declaration(**fields, prescribed=_prescribed(
+            path, reader, named_expressions, coordinates, speeds, inputs))
 
     def coordinate_map(key, what, allowed=None):
         result = []
@@ -283,7 +329,7 @@ def load(path, reserved_parameters=()) -> SystemFile:
             result.append((entry, coordinate))
         return tuple(result)
 
-    pose = coordinate_map('odometry', 'pose field', POSE_FIELDS)
+    pose = coordinate_map('odometry', 'pose field', ('x', 'y') if attitudes else POSE_FIELDS)
     joints = coordinate_map('joints', 'joint')
     kinematic = named_expressions('kinematic', 'a kinematic speed')
     speed_names = [s for s, _ in speeds]
@@ -314,11 +360,12 @@ def load(path, reserved_parameters=()) -> SystemFile:
     system = SystemFile(path, text, declaration, pose, joints, kinematic, tuple(modes),
                         dict(reader.lines))
     _check_names(system)
-    if len(constraints) + len(speeds) != len(coordinates):
+    velocities = len(declaration.velocities)
+    if len(constraints) + len(speeds) != velocities:
         raise system.error('speeds', None,
                            f'{len(constraints)} constraints and {len(speeds)} speeds for '
-                           f'{len(coordinates)} coordinates: a chart needs one speed per '
-                           'coordinate that the constraints leave free')
+                           f'{velocities} velocities: a chart needs one speed per '
+                           'velocity that the constraints leave free')
     return system
 
 
@@ -364,6 +411,9 @@ def _check_names(system: SystemFile) -> None:
         claim(c, 'coordinates', c)
     for c, v in zip(d.coordinates, d.velocities):
         claim(v, 'coordinates', c)
+    for a in getattr(d, 'attitudes', ()):
+        for name in (*a.quaternion, *a.entries, *a.body, *a.spatial):
+            claim(name, 'attitudes', None)
     for p in d.parameters:
         claim(p.symbol, 'parameters', p.name)
     for name, text in d.speeds:
@@ -422,6 +472,9 @@ def check(system: SystemFile) -> None:
             raise system.error(section, key, f'the name {name!r} is reserved (names beginning '
                                'with _, the words of the expressions, the cmd_vel fields); '
                                'choose another')
+    if isinstance(d, AttitudeDeclaration):
+        _check_hamel(system)
+        return
 
     definitions = dict(d.definitions)
     try:
@@ -536,6 +589,79 @@ def check(system: SystemFile) -> None:
                            'velocities the constraints allow (a speed without inertia)')
 
 
+def _hamel_parser(d: AttitudeDeclaration):
+    """parse(text, what) over the names of a declaration with attitudes or the time (as
+    :func:`nh_sim.mechanics.derive_attitude.derive` reads them), and its symbols."""
+    from nh_sim.mechanics.derive import parser
+
+    definitions = tuple(x for a in d.attitudes for x in a.definitions())
+    return parser(dataclasses.replace(d, definitions=definitions + d.definitions),
+                  extra=d.quaternions + tuple(e for a in d.attitudes for e in a.entries)
+                  + ((expressions.TIME,) if d.timed else ()))
+
+
+def _check_hamel(system: SystemFile) -> None:
+    """The checks of a file with attitudes or the time t: every expression read against
+    the names (its line named), the derivation's refusals (constraints and speeds affine
+    resp. linear in the velocities, T of degree ≤ 2, a regular chart) on their section's
+    line, and the reduced mass Bᵀ M B positive definite at random states."""
+    import numpy as np
+    import sympy as sp
+
+    from nh_sim.mechanics import derive_attitude
+
+    d = system.declaration
+    try:
+        parse, symbols = _hamel_parser(d)
+    except Exception as error:  # noqa: BLE001 -- whatever reading the text raises: one line
+        failing = next((n for n, _ in d.definitions if f'definition {n}:' in str(error)), None)
+        raise system.error('definitions', failing, _reason(error)) from None
+    foreign = {symbols[s] for s, _ in d.speeds if s not in d.velocities} | {
+        symbols[f'u_{name}'] for name in d.input_names}
+    texts = [('kinetic', None, 'the kinetic energy', d.kinetic),
+             ('potential', None, 'the potential energy', d.potential),
+             ('dissipation', None, 'the dissipation function', d.dissipation),
+             *(('constraints', i, 'a constraint', t) for i, t in enumerate(d.constraints)),
+             *(('speeds', n, f'the speed {n}', t) for n, t in d.speeds),
+             *(('inputs', n, f'the input {n}', t) for n, t in d.inputs)]
+    for section, key, what, text in texts:
+        try:
+            expression = parse(text, what)
+        except Exception as error:  # noqa: BLE001 -- as above
+            raise system.error(section, key, _reason(error)) from None
+        used = sorted(str(s) for s in expression.free_symbols & foreign)
+        if used:
+            raise system.error(section, key, f'{what} uses {used}: write it in the '
+                               'coordinates, the velocities and the parameters')
+    sections = (('a constraint', 'constraints'), ('a speed', 'speeds'), ('kinetic', 'kinetic'),
+                ('potential', 'potential'), ('input', 'inputs'), ('order', 'speeds'))
+    try:
+        eq = derive_attitude.derive(d)
+    except ValueError as error:
+        text = str(error).split(': ', 1)[-1]
+        section = next((s for words, s in sections if words in text), 'speeds')
+        if 'det' in text or 'invertible' in text:
+            text = ('the chart is singular: the speeds and the constraints do not determine '
+                    'the velocities')
+        raise system.error(section, None, text) from None
+    rng = np.random.default_rng(0)
+    defaults = {symbols[p.symbol]: p.default for p in d.parameters}
+    for _ in range(5):
+        state = rng.uniform(-1.0, 1.0, len(eq.state))
+        for part in d.quaternion_slices():
+            state[part] /= np.linalg.norm(state[part])
+        at = {**{s: sp.Float(v) for s, v in zip(eq.state, state)}, **{
+            s: sp.Float(v) for s, v in defaults.items()}}
+        try:
+            matrix = np.array(eq.reduced_mass.xreplace(at).evalf(), dtype=float)
+        except (TypeError, ArithmeticError, ValueError):
+            continue
+        if np.all(np.isfinite(matrix)) and np.linalg.eigvalsh(matrix)[0] <= 1e-12 * np.max(
+                np.abs(matrix)):
+            raise system.error('kinetic', None, 'the kinetic energy is not positive on the '
+                               'velocities the constraints allow (a speed without inertia)')
+
+
 def _check_dissipation(system, rayleigh, q_dot, q, defaults, rng) -> None:
     """The Rayleigh function takes energy, never gives it: at random states (the
     parameters at their defaults) its Hessian in the velocities is positive
@@ -584,6 +710,10 @@ def source(system: SystemFile, origin: str) -> str:
 
     def extra(module):
         eq = module.eq
+        if isinstance(d, AttitudeDeclaration):
+            _hamel_closures(system, module)
+            if d.attitudes:
+                return
         tidy = lambda e: simplified(e, eq.speeds)  # noqa: E731
         at = {c: (q, rate) for c, q, rate in zip(d.coordinates, eq.q, eq.velocity)}
         pose = dict(system.pose)
@@ -606,9 +736,48 @@ def source(system: SystemFile, origin: str) -> str:
                            f'{list(system.twist_fields)}.', [('state', eq.state),
                                                             ('twist', fields)],
                            speeds, lambda o: '[' + ', '.join(o) + ']')
-        _health_closures(system, module)
+        if not isinstance(d, AttitudeDeclaration):
+            _health_closures(system, module)
 
     return generate(d, extra=extra, origin=origin)
+
+
+def _hamel_closures(system: SystemFile, module) -> None:
+    """What a model of a file with attitudes or the time reads besides the equations
+    (:class:`nh_sim.models.system_file.HamelFileModel`): ``energy_terms`` (T, E − T, the
+    power Σ u_i w_i + F_c·v₀ − ∂L/∂t of the inputs, the constraints and the time) and,
+    with attitudes, ``outputs``: the pose (x, y of the odometry map, the first attitude's
+    quaternion), the body twist (Rᵀ ṙ, Ω) and the joints."""
+    import sympy as sp
+
+    eq, d = module.eq, system.declaration
+    x, u = ('state', eq.state), ('inputs', eq.inputs)
+    module.closure('energy_terms', '(T, E − T, the power of the inputs, the constraints and '
+                   'the time) on the chart.', [x, u],
+                   [eq.kinetic_energy, eq.energy - eq.kinetic_energy,
+                    eq.input_power + eq.constraint_power], lambda o: '(' + ', '.join(o) + ')')
+    if not d.attitudes:
+        return
+    attitude = d.attitudes[0]
+    quaternion = eq.q[len(d.coordinates):len(d.coordinates) + 4]
+    matrix = sp.Matrix(3, 3, attitude.matrix_of(quaternion))
+    on_quaternion = {sp.Symbol(e, real=True): value for a, start in zip(
+        d.attitudes, range(len(d.coordinates), len(eq.q), 4)) for e, value in zip(
+        a.entries, a.matrix_of(eq.q[start:start + 4]))}
+    velocity = dict(zip(eq.velocities, (e.xreplace(on_quaternion) for e in eq.on_chart)))
+    at = {c: (q, rate) for c, q, rate in zip(d.coordinates, eq.q, eq.velocity)}
+    pose = dict(system.pose)
+    position = [at[pose[f]] if f in pose else (0, 0) for f in ('x', 'y')]
+    angular = sp.Matrix([velocity[sp.Symbol(n, real=True)] for n in attitude.velocities])
+    if attitude.frame == 'spatial':
+        angular = matrix.T * angular
+    linear = matrix.T * sp.Matrix([position[0][1], position[1][1], 0])
+    joints = [at[coordinate] for _, coordinate in system.joints]
+    outputs = [position[0][0], position[1][0], *quaternion, *linear, *angular,
+               *(j[0] for j in joints), *(j[1] for j in joints)]
+    module.closure('outputs', '(x, y, the first attitude\'s quaternion, the body twist '
+                   'Rᵀ ṙ and Ω, the joint positions, the joint velocities) of the state.',
+                   [x], outputs, lambda o: '(' + ', '.join(o) + ',)')
 
 
 def _health_closures(system: SystemFile, module) -> None:
@@ -692,8 +861,9 @@ def cache_key(system: SystemFile) -> str:
     digest = hashlib.sha256(system.text.encode())
     digest.update(version.encode())
     here = Path(__file__).resolve().parent
-    for name in ('declaration.py', 'derive.py', 'expressions.py', 'generate.py',
-                 'prescribed.py', 'yaml_system.py'):
+    for name in ('attitude.py', 'declaration.py', 'derive.py', 'derive_attitude.py',
+                 'expressions.py', 'generate.py', 'generate_attitude.py', 'prescribed.py',
+                 'yaml_system.py'):
         digest.update((here / name).read_bytes())
     return digest.hexdigest()
 

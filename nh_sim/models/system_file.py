@@ -19,6 +19,12 @@ finite there. A start, a reset or an ``initial_state`` that fails is refused wit
 reason and the numbers; a step that ends where one fails, that divides by zero (the
 system file's line named where it is known), or whose energy grows by more than the
 inputs can supply (:meth:`SystemFileModel.energy_problem`) is a fault.
+
+A file with attitudes or the time t (Hamel's equations,
+:mod:`nh_sim.mechanics.derive_attitude`) is a :class:`HamelFileModel`: the dynamic mode
+only (RK4 or Dormand–Prince, the quaternions normalised after each step), its energy
+E = vᵀp − L checked by the same bound with the power of the affine and time-dependent
+constraints (F_c·v₀ − ∂L/∂t) added to the inputs'.
 """
 
 from __future__ import annotations
@@ -28,7 +34,9 @@ from typing import ClassVar
 
 import numpy as np
 
+from nh_sim.mechanics.attitude import AttitudeDeclaration
 from nh_sim.mechanics.yaml_system import SystemFile, compiled, load
+from nh_sim.models.attitude import AttitudeModel
 from nh_sim.models.base import Outputs, planar_outputs
 from nh_sim.models.declared import GENERATED, DeclaredModel, declared_parameters
 from nh_sim.models.prescribed import PrescribedMode
@@ -165,20 +173,8 @@ class SystemFileModel(DeclaredModel):
 
     def energy_problem(self, before, after, inputs, dt) -> str | None:
         """Why the step from ``before`` to ``after`` (``inputs`` held over ``dt``) gained
-        more energy than the inputs can supply, or None. The bound:
-        E(after) − E(before) ≤ dt·max(P(before), P(after), 0) + ENERGY_SLACK·max(T)
-        + 1e-9·max|E| + 1e-12 J, P = Σ u_i w_i the inputs' power (the dissipation only
-        takes energy: its function is checked positive semi-definite)."""
-        t0, v0, p0 = self._energy_terms(before, inputs)
-        t1, v1, p1 = self._energy_terms(after, inputs)
-        e0, e1 = t0 + v0, t1 + v1
-        supplied = dt * max(p0, p1, 0.0)
-        allowed = supplied + ENERGY_SLACK * max(t0, t1) + 1e-9 * max(abs(e0), abs(e1)) + 1e-12
-        if e1 - e0 > allowed:
-            return (f'the energy grew by {e1 - e0:.3g} J in one step (from {e0:.6g} J), more '
-                    f'than the inputs can supply ({supplied:.3g} J): the motion is not the '
-                    'declared one (a singular chart or a step too long)')
-        return None
+        more energy than the inputs can supply, or None (:func:`energy_problem`)."""
+        return energy_problem(self._energy_terms, before, after, inputs, dt)
 
     def stepper(self, mode, dt):
         """The generated step, with its divisions named and (dynamic mode) its energy
@@ -235,6 +231,63 @@ class SystemFileModel(DeclaredModel):
                               joint_positions=joints[:k], joint_velocities=joints[k:])
 
 
+def energy_problem(terms, before, after, inputs, dt) -> str | None:
+    """Why a step gained more energy than was supplied, or None. ``terms(x, u)`` is
+    (T, E − T, P): the bound is E(after) − E(before) ≤ dt·max(P(before), P(after), 0)
+    + ENERGY_SLACK·max(T) + 1e-9·max|E| + 1e-12 J, P the power of the inputs Σ u_i w_i
+    (and of affine or time-dependent constraints, F_c·v₀ − ∂L/∂t; the dissipation only
+    takes energy: its function is checked positive semi-definite)."""
+    t0, v0, p0 = terms(before, inputs)
+    t1, v1, p1 = terms(after, inputs)
+    e0, e1 = t0 + v0, t1 + v1
+    supplied = dt * max(p0, p1, 0.0)
+    allowed = supplied + ENERGY_SLACK * max(t0, t1) + 1e-9 * max(abs(e0), abs(e1)) + 1e-12
+    if e1 - e0 > allowed:
+        return (f'the energy grew by {e1 - e0:.3g} J in one step (from {e0:.6g} J), more '
+                f'than the inputs and the constraints can supply ({supplied:.3g} J): the '
+                'motion is not the declared one (a singular chart or a step too long)')
+    return None
+
+
+class HamelFileModel(AttitudeModel):
+    """A system file with attitudes or the time t (module docstring): the generated
+    equations, ``energy_terms`` and (with attitudes) ``outputs``; the time t, if any, is
+    the state's last entry."""
+
+    system: ClassVar[SystemFile]
+
+    def __init__(self, **values: float) -> None:
+        super().__init__(**values)
+        object.__setattr__(self, '_energy_terms', self.generated.energy_terms(*self._bound))
+        object.__setattr__(self, '_outputs', self.generated.outputs(*self._bound))
+
+    def stepper(self, mode, dt):
+        """The generated RK4 step, its energy checked (:func:`energy_problem`)."""
+        step = super().stepper(mode, dt)
+
+        def checked(t, x, u):
+            new = step(t, x, u)
+            reason = energy_problem(self._energy_terms, x, new, u, dt) if all(
+                map(math.isfinite, new)) else None
+            if reason is not None:
+                raise EquationsFault(reason)
+            return new
+        return checked
+
+    def outputs(self, x) -> Outputs:
+        if not self.declaration.attitudes:
+            return SystemFileModel.outputs(self, x)
+        px, py, w, qx, qy, qz, vx, vy, vz, ox, oy, oz, *joints = self._outputs(x)
+        k = len(self.joint_names)
+        norm = math.sqrt(w * w + qx * qx + qy * qy + qz * qz)
+        return Outputs(position=(float(px), float(py), 0.0),
+                       orientation=tuple(float(v / norm) for v in (w, qx, qy, qz)),
+                       linear_velocity=(float(vx), float(vy), float(vz)),
+                       angular_velocity=(float(ox), float(oy), float(oz)),
+                       joint_positions=tuple(map(float, joints[:k])),
+                       joint_velocities=tuple(map(float, joints[k:])))
+
+
 def model_class(path, reserved_parameters=(), cache_directory=None,
                 log=None) -> type[SystemFileModel]:
     """The model class of the system file ``path`` (its generated module cached; a
@@ -243,6 +296,8 @@ def model_class(path, reserved_parameters=(), cache_directory=None,
     generated = compiled(system, cache_directory, log)
     d = system.declaration
     bases = (PrescribedMode, SystemFileModel) if d.prescribed else (SystemFileModel,)
+    if isinstance(d, AttitudeDeclaration):
+        bases = (HamelFileModel,)
     return type(f'Declared_{d.name}', bases, dict(
         __doc__=d.title, name=f'declared:{d.name}', system=system, declaration=d,
         generated=generated, parameters=declared_parameters(d), state_names=d.state_names,
