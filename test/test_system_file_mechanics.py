@@ -1,0 +1,362 @@
+"""System files with an SO(3) attitude and with affine, time-dependent constraints (issue 18).
+
+- systems/heavy_top.yaml (an attitude, the potential in the rotation's entry R_33): its
+  generated rates equal, at random states and parameters, the Euler–Lagrange equations
+  derived here with sympy in ZXZ Euler angles (R = Rz(φ) Rx(θ) Rz(ψ), Ω from Rᵀ Ṙ);
+  over topics the energy and the vertical angular momentum e₃·R I Ω stay;
+- systems/ball_on_turning_plate.yaml (an attitude and two affine constraints with the
+  plate's rate Ω̃(t) = Ω₀ + ε sin νt): its rates equal the Lagrange–d'Alembert equations
+  with the constraints A(q, t) q' + b(q, t) = 0 derived here in Euler angles
+  (:class:`lagrange_dalembert.AffineLagrangeDalembert`); the homogeneous ball
+  (J = m k², Bloch (1.9.16)–(1.9.17)): m ẍ = F_x, m k² ω̇ = (−a e₃) × F and the
+  differentiated constraints give ẍ = −β (Ω̃ y)', ÿ = β (Ω̃ x)', β = k²/(a² + k²), so
+  ẋ + β Ω̃(t) y and ẏ − β Ω̃(t) x are constant, and for ε = 0 the centre runs on a
+  circle about r + e₃ × ṙ/(β Ω̃) (the text's circles); the energy E = T (inertial frame)
+  changes at the power F_c·v₀ the generated ``energy_terms`` report, a run whose energy
+  the plate pumps is not faulted, and without that power its steps would be.
+"""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+from scipy.spatial.transform import Rotation
+
+from lagrange_dalembert import AffineLagrangeDalembert, LagrangeDalembert
+from nh_sim.models.system_file import ENERGY_SLACK, energy_problem, model_class
+from nh_sim.simulation import Simulation
+from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
+
+TOP = REPO / 'systems' / 'heavy_top.yaml'
+BALL = REPO / 'systems' / 'ball_on_turning_plate.yaml'
+
+
+@pytest.fixture(scope='module')
+def cache(tmp_path_factory):
+    return tmp_path_factory.mktemp('cache')
+
+
+@pytest.fixture(scope='module')
+def top(cache):
+    return model_class(TOP, cache_directory=cache)
+
+
+@pytest.fixture(scope='module')
+def ball(cache):
+    return model_class(BALL, cache_directory=cache)
+
+
+# --- the derivations in Euler angles ------------------------------------------------
+
+ANGLES = sp.symbols('phi theta psi', real=True)
+RATES = sp.symbols('phi_dot theta_dot psi_dot', real=True)
+
+
+def euler_rotation():
+    """R = Rz(φ) Rx(θ) Rz(ψ) and the body angular velocity Ω = (Rᵀ Ṙ)^∨ (sympy)."""
+    phi, theta, psi = ANGLES
+
+    def rz(a):
+        return sp.Matrix([[sp.cos(a), -sp.sin(a), 0], [sp.sin(a), sp.cos(a), 0], [0, 0, 1]])
+
+    rx = sp.Matrix([[1, 0, 0], [0, sp.cos(theta), -sp.sin(theta)],
+                    [0, sp.sin(theta), sp.cos(theta)]])
+    r = rz(phi) * rx * rz(psi)
+    r_dot = sum((sp.diff(r, a) * v for a, v in zip(ANGLES, RATES)), sp.zeros(3, 3))
+    w = (r.T * r_dot).applyfunc(sp.simplify)
+    return r, sp.Matrix([w[2, 1], w[0, 2], w[1, 0]])
+
+
+def quaternion(angles):
+    """(w, x, y, z) of Rz(φ) Rx(θ) Rz(ψ) (scipy: intrinsic ZXZ)."""
+    x, y, z, w = Rotation.from_euler('ZXZ', angles).as_quat()
+    return [float(w), float(x), float(y), float(z)]
+
+
+class BodyRates:
+    """Ω and Ω̇ = ∂Ω/∂q q' + ∂Ω/∂q' q'' of the Euler angles (numbers)."""
+
+    def __init__(self, omega):
+        q, v = sp.Matrix(ANGLES), sp.Matrix(RATES)
+        self.omega = sp.lambdify([*ANGLES, *RATES], omega)
+        self.rate = sp.lambdify([*ANGLES, *RATES, *sp.symbols('a1:4', real=True)],
+                                omega.jacobian(q) * v + omega.jacobian(v) * sp.Matrix(
+                                    sp.symbols('a1:4', real=True)))
+
+    def __call__(self, angles, rates, accelerations):
+        return (np.array(self.omega(*angles, *rates), dtype=float).ravel(),
+                np.array(self.rate(*angles, *rates, *accelerations), dtype=float).ravel())
+
+
+def scaled(a, b):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(b))))
+
+
+def test_scipy_and_the_derivation_agree_on_the_rotation():
+    r, _ = euler_rotation()
+    angles = (0.3, 1.1, -0.7)
+    numeric = np.array(r.subs(dict(zip(ANGLES, angles))), dtype=float)
+    assert np.allclose(numeric, Rotation.from_euler('ZXZ', angles).as_matrix(), atol=1e-14)
+
+
+def random_parameters(model, rng):
+    return {p.name: float(rng.uniform(max(p.low, -2.0), min(p.high, 2.0)) if p.low < 0
+                          else rng.uniform(0.5, 2.0) * p.default or rng.uniform(0.5, 2.0))
+            for p in model.parameters}
+
+
+def quaternion_rate(q, omega):
+    """½ P ⊗ (0, Ω)."""
+    w, x, y, z = q
+    a, b, c = omega
+    return 0.5 * np.array([-x * a - y * b - z * c, w * a + y * c - z * b,
+                           w * b - x * c + z * a, w * c + x * b - y * a])
+
+
+def test_the_heavy_top_is_the_euler_lagrange_top_at_random_states(top):
+    r, omega = euler_rotation()
+    m, g, l, u = sp.symbols('m g l u', real=True)
+    inertia = sp.symbols('I1:4', real=True)
+    lagrangian = sum(i * w**2 for i, w in zip(inertia, omega)) / 2 - m * g * l * r[2, 2]
+    forces = [u * sp.diff(omega[2], v) for v in RATES]  # the torque about body axis 3
+    derived = LagrangeDalembert(lagrangian, ANGLES, RATES, forces=forces,
+                                symbols=[m, g, l, *inertia, u])
+    body = BodyRates(omega)
+    rng = np.random.default_rng(18)
+    worst = 0.0
+    for _ in range(200):
+        values = random_parameters(top, rng)
+        model = top(**values)
+        angles = [rng.uniform(-3, 3), rng.uniform(0.3, 2.8), rng.uniform(-3, 3)]
+        rates = rng.uniform(-3, 3, 3)
+        torque = rng.uniform(-1, 1)
+        accelerations, _ = derived([values['mass'], values['gravity'], values['length'],
+                                    *(values[f'inertia{i}'] for i in (1, 2, 3)), torque],
+                                   angles, rates)
+        w, w_dot = body(angles, rates, accelerations)
+        q = quaternion(angles)
+        got = model.rates([*q, *w], [torque])
+        worst = max(worst, scaled(got[4:7], w_dot), scaled(got[:4], quaternion_rate(q, w)))
+    print(f'heavy top: largest scaled difference from the Euler-angle derivation {worst:.1e}')
+    assert worst <= 1e-10
+
+
+def plate_rate(values, t):
+    return values['plate_rate'] + values['plate_wobble'] * math.sin(values['wobble_frequency']
+                                                                    * t)
+
+
+def test_the_ball_on_the_turning_plate_is_lagrange_dalembert_at_random_states(ball):
+    r, omega_body = euler_rotation()
+    x, y, t, m, a, u1, u2 = sp.symbols('x y t m a u1 u2', real=True)
+    x_dot, y_dot = sp.symbols('x_dot y_dot', real=True)
+    inertia = sp.symbols('J1:4', real=True)
+    omega0, eps, nu = sp.symbols('Omega0 eps nu', real=True)
+    plate = omega0 + eps * sp.sin(nu * t)
+    omega = r * omega_body  # spatial
+    lagrangian = m / 2 * (x_dot**2 + y_dot**2) + sum(
+        j * w**2 for j, w in zip(inertia, omega_body)) / 2
+    constraints = [x_dot - a * omega[1] + plate * y, y_dot + a * omega[0] - plate * x]
+    q, v = [x, y, *ANGLES], [x_dot, y_dot, *RATES]
+    names = [m, a, *inertia, omega0, eps, nu, u1, u2]
+    derived = AffineLagrangeDalembert(lagrangian, q, v, constraints, t,
+                                      forces=[u1, u2, 0, 0, 0], symbols=names)
+    body = BodyRates(omega_body)
+    spatial = sp.lambdify([*ANGLES, *RATES], omega)
+    rng = np.random.default_rng(19)
+    worst = 0.0
+    for _ in range(200):
+        values = random_parameters(ball, rng)
+        model = ball(**values)
+        angles = [rng.uniform(-3, 3), rng.uniform(0.3, 2.8), rng.uniform(-3, 3)]
+        rates = rng.uniform(-3, 3, 3)
+        px, py, time = rng.uniform(-2, 2, 3)
+        w = np.array(spatial(*angles, *rates), dtype=float).ravel()
+        turning = plate_rate(values, time)
+        vx, vy = values['radius'] * w[1] - turning * py, -values['radius'] * w[0] + turning * px
+        forces = rng.uniform(-1, 1, 2)
+        accelerations, _ = derived([values[p.name] for p in ball.parameters] + list(forces),
+                                   time, [px, py, *angles], [vx, vy, *rates])
+        w_body, w_dot = body(angles, rates, accelerations[2:])
+        state = [px, py, *quaternion(angles), *w_body, time]
+        got = model.rates(state, list(forces))
+        worst = max(worst, scaled(got[:2], [vx, vy]), scaled(got[6:9], w_dot),
+                    scaled(got[2:6], quaternion_rate(state[2:6], w_body)))
+        assert got[9] == 1.0
+    print(f'ball on the turning plate: largest scaled difference from Lagrange-d\'Alembert '
+          f'{worst:.1e}')
+    assert worst <= 1e-10
+
+
+# --- the oracles of the text ----------------------------------------------------------
+
+HOMOGENEOUS = dict(mass=1.0, radius=0.1, inertia1=0.004, inertia2=0.004, inertia3=0.004)
+
+
+def centre_velocity(values, state):
+    """ṙ of the rolling condition (spatial ω = R Ω)."""
+    q = state[2:6]
+    w = Rotation.from_quat([*q[1:], q[0]]).apply(state[6:9])
+    turning = plate_rate(values, state[9])
+    a = values['radius']
+    return np.array([a * w[1] - turning * state[1], -a * w[0] + turning * state[0]])
+
+
+def integrals(values, state):
+    """(ẋ + β Ω̃ y, ẏ − β Ω̃ x) of the homogeneous ball (module docstring)."""
+    k2 = values['inertia1'] / values['mass']
+    beta = k2 / (values['radius']**2 + k2)
+    v = centre_velocity(values, state)
+    turning = beta * plate_rate(values, state[9])
+    return np.array([v[0] + turning * state[1], v[1] - turning * state[0]])
+
+
+START = [0.5, -0.2, *quaternion((0.3, 1.0, -0.4)), 4.0, -3.0, 2.0, 0.0]
+
+
+def test_the_homogeneous_ball_keeps_its_integrals_on_the_wobbling_plate(ball):
+    values = dict(HOMOGENEOUS, plate_rate=1.0, plate_wobble=0.8, wobble_frequency=1.5)
+    sim = Simulation(ball(**values), 'dynamic', 1e-3, START)
+    _, states = sim.run(10.0, every=100)
+    found = np.array([integrals(values, s) for s in states])
+    drift = float(np.max(np.abs(found - found[0])))
+    speeds = [np.hypot(*centre_velocity(values, s)) for s in states]
+    print(f'wobbling plate: integrals {found[0]}, largest drift over 10 s {drift:.1e}; the '
+          f'speed of the centre from {min(speeds):.3f} to {max(speeds):.3f} m/s')
+    assert drift <= 1e-9
+    assert max(speeds) - min(speeds) > 0.1  # the plate's varying rate changes the motion
+
+
+def test_on_a_steadily_turning_plate_the_centre_runs_on_a_circle(ball):
+    values = dict(HOMOGENEOUS, plate_rate=2.0, plate_wobble=0.0, wobble_frequency=1.0)
+    k2 = values['inertia1'] / values['mass']
+    rate = k2 / (values['radius']**2 + k2) * values['plate_rate']
+    sim = Simulation(ball(**values), 'dynamic', 1e-3, START)
+    _, states = sim.run(2 * math.pi / rate, every=50)  # one turn of the circle
+    centres, radii = [], []
+    for s in states:
+        v = centre_velocity(values, s)
+        centre = np.array(s[:2]) + np.array([-v[1], v[0]]) / rate
+        centres.append(centre)
+        radii.append(np.hypot(*(np.array(s[:2]) - centre)))
+    centres = np.array(centres)
+    print(f'steady plate: circle of radius {radii[0]:.4f} m about {centres[0]}, largest '
+          f'drift of the centre {np.max(np.abs(centres - centres[0])):.1e} m')
+    # RK4's error at dt = 1 ms over the turn (the body spins up to 17 rad/s): 1.3e-7 m
+    assert np.max(np.abs(centres - centres[0])) <= 1e-6
+    assert np.hypot(*(np.array(states[-1][:2]) - states[0][:2])) <= 1e-5  # closed after a turn
+
+
+PUMPED = dict(HOMOGENEOUS, plate_rate=0.0, plate_wobble=50.0, wobble_frequency=20.0)
+
+
+def test_the_energy_changes_at_the_power_of_the_constraints(ball):
+    """dE/dt (central differences of E along the run) = the reported power F_c·v₀; a run
+    the plate pumps is not faulted, and with that power left out its steps would be."""
+    model = ball(**PUMPED)
+    dt = 1e-4
+    sim = Simulation(model, 'dynamic', dt, [1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    _, states = sim.run(0.3, every=1)
+    states = [list(map(float, s)) for s in states]
+    energies = np.array([model.energy(s) for s in states])
+    terms = model.generated.energy_terms(*model._bound)
+    powers = np.array([terms(s, [0.0, 0.0])[2] for s in states])
+    rate = (energies[2:] - energies[:-2]) / (2 * dt)
+    error = float(np.max(np.abs(rate - powers[1:-1])) / np.max(np.abs(powers)))
+    print(f'pumped ball: energy from {energies[0]:.3g} to {energies.max():.3g} J, power up to '
+          f'{np.max(np.abs(powers)):.3g} W; dE/dt against the power: {error:.1e} relative')
+    assert energies.max() > 10 * energies[0] + 1.0 and error <= 1e-6
+    coarse = 1e-3
+    unpowered = lambda x, u: (*terms(x, u)[:2], 0.0)  # noqa: E731
+    faults = [energy_problem(unpowered, a, b, [0.0, 0.0], coarse) is not None
+              for a, b in zip(states[::10], states[10::10])]
+    assert not any(energy_problem(terms, a, b, [0.0, 0.0], coarse)
+                   for a, b in zip(states[::10], states[10::10]))
+    assert any(faults), f'the check without the power is vacuous here ({ENERGY_SLACK=})'
+    Simulation(model, 'dynamic', coarse, states[0]).run(1.0)  # the checked steps: no fault
+
+
+# --- over topics ------------------------------------------------------------------------
+
+def stepped(probe, system_file, initial_state, steps, **parameters):
+    """declared_sim paused on ``system_file``, ~/step'ped ``steps`` times: the odometry of
+    each step and the last /diagnostics status."""
+    arguments = ['-r', '__ns:=/filed', '-p', f'system_file:={system_file}', '-p', 'paused:=true',
+                 '-p', f'initial_state:={list(initial_state)}']
+    for name, value in parameters.items():
+        arguments += ['-p', f'{name}:={value}']
+    process = NodeProcess('declared_sim', *arguments)
+    try:
+        odom = probe.listen(Odometry, '/filed/odom')
+        diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
+        probe.wait_for(lambda: odom or not process.running(), 60, 'the first odometry')
+        assert process.running(), process.output()
+        messages = [probe.step('/filed/declared_sim', ['/filed/odom'])['/filed/odom']
+                    for _ in range(steps)]
+        status = probe.wait_for(lambda: diagnostics_of(diagnostics, '/filed/declared_sim:'),
+                                30, 'diagnostics')
+    finally:
+        process.stop()
+    return messages, status
+
+
+def spatial_velocity(msg):
+    o, v = msg.pose.pose.orientation, msg.twist.twist.linear
+    return Rotation.from_quat([o.x, o.y, o.z, o.w]).apply([v.x, v.y, v.z])
+
+
+def test_over_topics_the_ball_keeps_its_integrals(probe, tmp_path, monkeypatch):
+    monkeypatch.setenv('XDG_CACHE_HOME', str(tmp_path))
+    values = dict(HOMOGENEOUS, plate_rate=1.0, plate_wobble=0.8, wobble_frequency=1.5)
+    messages, status = stepped(probe, 'ball_on_turning_plate.yaml', START, 40,
+                               **{k: v for k, v in values.items()})
+    k2 = values['inertia1'] / values['mass']
+    beta = k2 / (values['radius']**2 + k2)
+    found = []
+    for msg in messages:
+        p, t = msg.pose.pose.position, stamp_seconds(msg)
+        v = spatial_velocity(msg)
+        turning = beta * plate_rate(values, t)
+        found.append([v[0] + turning * p.y, v[1] - turning * p.x])
+    found = np.array(found)
+    expected = integrals(values, START)
+    worst = float(np.max(np.abs(found - expected)))
+    print(f'over topics: {len(messages)} steps to t = {stamp_seconds(messages[-1]):.2f} s, '
+          f'integrals {expected}, largest deviation {worst:.1e}; energy {status["energy"]}')
+    assert stamp_seconds(messages[-1]) > stamp_seconds(messages[0]) > 0.0
+    assert worst <= 1e-8
+
+
+def test_over_topics_the_top_keeps_its_energy_and_vertical_momentum(probe, top, tmp_path,
+                                                                    monkeypatch):
+    monkeypatch.setenv('XDG_CACHE_HOME', str(tmp_path))
+    start = [*quaternion((0.2, 0.8, 0.0)), 0.5, -0.3, 20.0]
+    messages, status = stepped(probe, 'heavy_top.yaml', start, 40)
+    model = top()
+    inertia = np.array([model.inertia1, model.inertia2, model.inertia3])
+
+    def vertical(msg):
+        o, w = msg.pose.pose.orientation, msg.twist.twist.angular
+        return Rotation.from_quat([o.x, o.y, o.z, o.w]).apply(inertia * [w.x, w.y, w.z])[2]
+
+    def energy(msg):
+        o, w = msg.pose.pose.orientation, msg.twist.twist.angular
+        height = Rotation.from_quat([o.x, o.y, o.z, o.w]).as_matrix()[2, 2]
+        return 0.5 * inertia @ np.square([w.x, w.y, w.z]) + (
+            model.mass * model.gravity * model.length * height)
+
+    initial = model.energy(start)
+    momentum = [vertical(m) for m in messages]
+    energies = [energy(m) for m in messages]
+    turned = messages[-1].pose.pose.orientation
+    print(f'heavy top over topics: energy {initial:.6f} J, largest change '
+          f'{max(abs(e - initial) for e in energies):.1e}; vertical momentum {momentum[0]:.6f}, '
+          f'largest change {max(abs(m - momentum[0]) for m in momentum):.1e}')
+    assert max(abs(e - initial) for e in energies) <= 1e-7
+    assert max(abs(m - momentum[0]) for m in momentum) <= 1e-7
+    assert float(status['energy']) == pytest.approx(initial, abs=1e-7)
+    assert abs(turned.w - start[0]) > 1e-3  # it moved
