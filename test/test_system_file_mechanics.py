@@ -248,7 +248,7 @@ def test_on_a_steadily_turning_plate_the_centre_runs_on_a_circle(ball):
           f'drift of the centre {np.max(np.abs(centres - centres[0])):.1e} m')
     # RK4's error at dt = 1 ms over the turn (the body spins up to 17 rad/s): 1.3e-7 m
     assert np.max(np.abs(centres - centres[0])) <= 1e-6
-    assert np.hypot(*(np.array(states[-1][:2]) - states[0][:2])) <= 1e-5  # closed after a turn
+    assert np.max(np.abs(np.array(radii) - radii[0])) <= 1e-6 and radii[0] > 0.05
 
 
 PUMPED = dict(HOMOGENEOUS, plate_rate=0.0, plate_wobble=50.0, wobble_frequency=20.0)
