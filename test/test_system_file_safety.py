@@ -478,3 +478,59 @@ def test_a_blow_up_over_topics_is_a_fault_in_diagnostics_and_reset_recovers(
         probe.wait_for(lambda: status().get('_level') == DiagnosticStatus.OK, 10, 'reset')
     finally:
         process.stop()
+
+
+# --- attitudes and the time (issue 18) ---------------------------------------------------
+
+BALL_FILE = REPO / 'systems' / 'ball_on_turning_plate.yaml'
+BALL = BALL_FILE.read_text()
+
+
+@pytest.mark.parametrize('entry, words', [
+    (f"{{frame: \"__import__('os').system('touch {MARKER}')\"}}", 'is one of'),
+    ("{frame: body, matrix: __import__}", 'not a usable name'),
+    (f"{{quaternion: [w, x1, y1, \"exec('touch {MARKER}')\"]}}", 'not a usable name'),
+    ("{body: [a1, a2]}", 'are 3 names'), ("{frame: body, code: 1}", "unknown field 'code'"),
+    ("!!python/object/apply:os.system ['touch MARK']", 'must be a mapping'),
+    ("{spatial: !!python/name:os.system ''}", "must be a list"),
+    ("{body: [m, w2, w3]}", "'m' is already a name in attitudes")])
+def test_an_attitude_is_read_as_names_never_run(tmp_path, entry, words):
+    text = BALL.replace('  - {frame: body}', '  - ' + entry.replace('MARK', str(MARKER)))
+    with pytest.raises(SystemFileError, match=words) as refused:
+        load(written(tmp_path, text))
+    assert str(refused.value).startswith(f'{tmp_path}/system.yaml:13:') or 'already' in str(
+        refused.value)
+    assert not MARKER.exists()
+
+
+@pytest.mark.parametrize('constraint', [
+    f"x_dot - a*omega2 + plate*y + 0*__import__('os').system('touch {MARKER}')",
+    "x_dot - a*omega2 + t.__class__*y", "x_dot - a*omega2 + t(1)*y",
+    "x_dot - a*omega2 + plate*y + 0*sympify('t')"])
+def test_a_payload_beside_the_time_in_a_constraint_is_refused(tmp_path, constraint):
+    text = BALL.replace('  - x_dot - a*omega2 + plate*y', f'  - "{constraint}"')
+    with pytest.raises(SystemFileError) as refused:
+        load(written(tmp_path, text))
+    assert str(refused.value).startswith(f'{tmp_path}/system.yaml:')
+    assert not MARKER.exists()
+
+
+attitude_entries = st.one_of(
+    python_expressions, st.lists(python_expressions, max_size=4),
+    st.dictionaries(st.sampled_from(['frame', 'quaternion', 'matrix', 'body', 'spatial',
+                                     '__class__']),
+                    st.one_of(python_expressions, st.lists(python_expressions, max_size=4),
+                              st.sampled_from(['body', 'spatial'])), max_size=4))
+
+
+@settings(max_examples=60, derandomize=True, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(st.one_of(attitude_entries, st.lists(attitude_entries, max_size=3)))
+def test_any_attitudes_section_is_loaded_or_refused_and_never_run(tmp_path, attitudes):
+    document = {**yaml.safe_load(BALL), 'attitudes': attitudes}
+    path = written(tmp_path, yaml.safe_dump(document, allow_unicode=True))
+    try:
+        load(path)
+    except SystemFileError as error:
+        assert '\n' not in str(error) and str(error).startswith(str(path))
+    assert not MARKER.exists()
