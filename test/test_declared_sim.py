@@ -210,11 +210,15 @@ def as_system_file(declaration):
         kinetic=declaration.kinetic, potential=declaration.potential,
         dissipation=declaration.dissipation, constraints=list(declaration.constraints),
         speeds=dict(declaration.speeds), inputs=dict(declaration.inputs),
-        definitions=dict(declaration.definitions)), sort_keys=False)
+        definitions=dict(declaration.definitions),
+        **({'attitudes': [dict(frame=a.frame, quaternion=list(a.quaternion), matrix=a.matrix,
+                               body=list(a.body), spatial=list(a.spatial))
+                          for a in declaration.attitudes]}
+           if isinstance(declaration, AttitudeDeclaration) else {})), sort_keys=False)
 
 
-@pytest.mark.parametrize('declaration', [d for d in systems.ALL  # no attitudes in files yet
-                                         if not isinstance(d, AttitudeDeclaration)],
+@pytest.mark.parametrize('declaration', [d for d in systems.ALL  # a file has no state order
+                                         if not getattr(d, 'order', ())],
                          ids=lambda d: d.name)
 def test_every_built_in_declaration_as_a_system_file_generates_the_built_in_code(
         tmp_path, declaration):
