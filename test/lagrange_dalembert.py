@@ -23,17 +23,35 @@ import numpy as np
 import sympy as sp
 
 
+def _terms(lagrangian, q, qdot, forces):
+    """(M, Q − (∂²L/∂q'∂q) q' + ∂L/∂q) of the equations' left and right sides."""
+    n = len(q)
+    forces = sp.zeros(n, 1) if forces is None else sp.Matrix(forces)
+    momentum = sp.Matrix([sp.diff(lagrangian, v) for v in qdot])
+    return momentum.jacobian(qdot), forces - momentum.jacobian(q) * qdot + sp.Matrix(
+        [sp.diff(lagrangian, c) for c in q])
+
+
+def _solved(functions, arguments, n, k):
+    """(q'', λ) of the block system of the module's docstring at numeric arguments, the
+    functions giving M, the right side, A and the constraints' drift (A q'' = −drift)."""
+    mass, rest, a, drift = (np.atleast_2d(np.array(f(*arguments), dtype=float))
+                            for f in functions)
+    block = np.zeros((n + k, n + k))
+    block[:n, :n] = mass
+    block[:n, n:] = -a.T
+    block[n:, :n] = a
+    solution = np.linalg.solve(block, np.concatenate([rest.ravel(), -drift.ravel()]))
+    return solution[:n], solution[n:]
+
+
 class LagrangeDalembert:
     """q'' = solve(L, A, Q) at numeric (symbols, q, q') values."""
 
     def __init__(self, lagrangian, q, qdot, constraints=(), forces=None, symbols=()):
         n = len(q)
         q, qdot = sp.Matrix(q), sp.Matrix(qdot)
-        forces = sp.zeros(n, 1) if forces is None else sp.Matrix(forces)
-        momentum = sp.Matrix([sp.diff(lagrangian, v) for v in qdot])
-        mass = momentum.jacobian(qdot)
-        rest = forces - momentum.jacobian(q) * qdot + sp.Matrix(
-            [sp.diff(lagrangian, c) for c in q])
+        mass, rest = _terms(lagrangian, q, qdot, forces)
         a = sp.Matrix(constraints) if len(constraints) else sp.zeros(0, n)
         a_dot_qdot = (a * qdot).jacobian(q) * qdot
         arguments = [*symbols, *q, *qdot]
@@ -43,17 +61,7 @@ class LagrangeDalembert:
 
     def __call__(self, symbol_values, q, qdot):
         """(q'', λ) at the given numbers."""
-        arguments = [*symbol_values, *q, *qdot]
-        mass, rest, a, a_dot_qdot = (np.atleast_2d(np.array(f(*arguments), dtype=float))
-                                     for f in self._functions)
-        n, k = self.n, self.k
-        block = np.zeros((n + k, n + k))
-        block[:n, :n] = mass
-        block[:n, n:] = -a.T
-        block[n:, :n] = a
-        right = np.concatenate([rest.ravel(), -a_dot_qdot.ravel()])
-        solution = np.linalg.solve(block, right)
-        return solution[:n], solution[n:]
+        return _solved(self._functions, [*symbol_values, *q, *qdot], self.n, self.k)
 
 
 class AffineLagrangeDalembert:
@@ -62,30 +70,16 @@ class AffineLagrangeDalembert:
     A q'' + (∂C/∂q) q' + ∂C/∂t = 0 (L and Q free of t)."""
 
     def __init__(self, lagrangian, q, qdot, constraints, time, forces=None, symbols=()):
-        n = len(q)
         q, qdot = sp.Matrix(q), sp.Matrix(qdot)
-        forces = sp.zeros(n, 1) if forces is None else sp.Matrix(forces)
-        momentum = sp.Matrix([sp.diff(lagrangian, v) for v in qdot])
-        mass = momentum.jacobian(qdot)
-        rest = forces - momentum.jacobian(q) * qdot + sp.Matrix(
-            [sp.diff(lagrangian, c) for c in q])
+        mass, rest = _terms(lagrangian, q, qdot, forces)
         c = sp.Matrix(constraints)
         a = c.jacobian(qdot)
         drift = c.jacobian(q) * qdot + sp.diff(c, time)
         arguments = [*symbols, time, *q, *qdot]
         self._functions = [sp.lambdify(arguments, expression, 'numpy')
                            for expression in (mass, rest, a, drift)]
-        self.n, self.k = n, a.shape[0]
+        self.n, self.k = len(q), a.shape[0]
 
     def __call__(self, symbol_values, t, q, qdot):
         """(q'', λ) at the given numbers."""
-        arguments = [*symbol_values, t, *q, *qdot]
-        mass, rest, a, drift = (np.atleast_2d(np.array(f(*arguments), dtype=float))
-                                for f in self._functions)
-        n, k = self.n, self.k
-        block = np.zeros((n + k, n + k))
-        block[:n, :n] = mass
-        block[:n, n:] = -a.T
-        block[n:, :n] = a
-        solution = np.linalg.solve(block, np.concatenate([rest.ravel(), -drift.ravel()]))
-        return solution[:n], solution[n:]
+        return _solved(self._functions, [*symbol_values, t, *q, *qdot], self.n, self.k)

@@ -109,6 +109,17 @@ def random_parameters(model, rng):
             for p in model.parameters}
 
 
+def draws(model_class, seed, count=200):
+    """(rng, parameter values, the model with them, ZXZ angles away from the chart's
+    singularity θ = 0, π, their rates), ``count`` times."""
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        values = random_parameters(model_class, rng)
+        yield (rng, values, model_class(**values),
+               [rng.uniform(-3, 3), rng.uniform(0.3, 2.8), rng.uniform(-3, 3)],
+               rng.uniform(-3, 3, 3))
+
+
 def quaternion_rate(q, omega):
     """½ P ⊗ (0, Ω)."""
     w, x, y, z = q
@@ -126,13 +137,8 @@ def test_the_heavy_top_is_the_euler_lagrange_top_at_random_states(top):
     derived = LagrangeDalembert(lagrangian, ANGLES, RATES, forces=forces,
                                 symbols=[m, g, l, *inertia, u])
     body = BodyRates(omega)
-    rng = np.random.default_rng(18)
     worst = 0.0
-    for _ in range(200):
-        values = random_parameters(top, rng)
-        model = top(**values)
-        angles = [rng.uniform(-3, 3), rng.uniform(0.3, 2.8), rng.uniform(-3, 3)]
-        rates = rng.uniform(-3, 3, 3)
+    for rng, values, model, angles, rates in draws(top, 18):
         torque = rng.uniform(-1, 1)
         accelerations, _ = derived([values['mass'], values['gravity'], values['length'],
                                     *(values[f'inertia{i}'] for i in (1, 2, 3)), torque],
@@ -167,13 +173,8 @@ def test_the_ball_on_the_turning_plate_is_lagrange_dalembert_at_random_states(ba
                                       forces=[u1, u2, 0, 0, 0], symbols=names)
     body = BodyRates(omega_body)
     spatial = sp.lambdify([*ANGLES, *RATES], omega)
-    rng = np.random.default_rng(19)
     worst = 0.0
-    for _ in range(200):
-        values = random_parameters(ball, rng)
-        model = ball(**values)
-        angles = [rng.uniform(-3, 3), rng.uniform(0.3, 2.8), rng.uniform(-3, 3)]
-        rates = rng.uniform(-3, 3, 3)
+    for rng, values, model, angles, rates in draws(ball, 19):
         px, py, time = rng.uniform(-2, 2, 3)
         w = np.array(spatial(*angles, *rates), dtype=float).ravel()
         turning = plate_rate(values, time)
