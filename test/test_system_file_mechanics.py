@@ -16,6 +16,7 @@
   the plate pumps is not faulted, and without that power its steps would be.
 """
 
+import functools
 import math
 
 import numpy as np
@@ -55,19 +56,21 @@ ANGLES = sp.symbols('phi theta psi', real=True)
 RATES = sp.symbols('phi_dot theta_dot psi_dot', real=True)
 
 
+@functools.lru_cache(maxsize=None)
 def euler_rotation():
-    """R = Rz(φ) Rx(θ) Rz(ψ) and the body angular velocity Ω = (Rᵀ Ṙ)^∨ (sympy)."""
+    """R = Rz(φ) Rx(θ) Rz(ψ) and its body angular velocity, composed:
+    Ω = Rz(ψ)ᵀ Rx(θ)ᵀ φ' e₃ + Rz(ψ)ᵀ θ' e₁ + ψ' e₃ (= (Rᵀ Ṙ)^∨, checked below)."""
     phi, theta, psi = ANGLES
+    phi_dot, theta_dot, psi_dot = RATES
 
     def rz(a):
         return sp.Matrix([[sp.cos(a), -sp.sin(a), 0], [sp.sin(a), sp.cos(a), 0], [0, 0, 1]])
 
     rx = sp.Matrix([[1, 0, 0], [0, sp.cos(theta), -sp.sin(theta)],
                     [0, sp.sin(theta), sp.cos(theta)]])
-    r = rz(phi) * rx * rz(psi)
-    r_dot = sum((sp.diff(r, a) * v for a, v in zip(ANGLES, RATES)), sp.zeros(3, 3))
-    w = (r.T * r_dot).applyfunc(sp.simplify)
-    return r, sp.Matrix([w[2, 1], w[0, 2], w[1, 0]])
+    omega = rz(psi).T * (rx.T * sp.Matrix([0, 0, phi_dot]) + sp.Matrix([theta_dot, 0, 0])) \
+        + sp.Matrix([0, 0, psi_dot])
+    return rz(phi) * rx * rz(psi), omega.applyfunc(sp.expand)
 
 
 def quaternion(angles):
@@ -97,10 +100,16 @@ def scaled(a, b):
 
 
 def test_scipy_and_the_derivation_agree_on_the_rotation():
-    r, _ = euler_rotation()
-    angles = (0.3, 1.1, -0.7)
-    numeric = np.array(r.subs(dict(zip(ANGLES, angles))), dtype=float)
-    assert np.allclose(numeric, Rotation.from_euler('ZXZ', angles).as_matrix(), atol=1e-14)
+    """R is scipy's intrinsic ZXZ, and Ω̂ = Rᵀ Ṙ at a point."""
+    r, omega = euler_rotation()
+    at = dict(zip((*ANGLES, *RATES), (0.3, 1.1, -0.7, 0.4, -1.2, 2.1)))
+    numeric = np.array(r.subs(at), dtype=float)
+    assert np.allclose(numeric, Rotation.from_euler('ZXZ', [at[a] for a in ANGLES]).as_matrix(),
+                       atol=1e-14)
+    r_dot = sum((sp.diff(r, a) * v for a, v in zip(ANGLES, RATES)), sp.zeros(3, 3))
+    hat = np.array((r.T * r_dot).subs(at), dtype=float)
+    w = np.array(omega.subs(at), dtype=float).ravel()
+    assert np.allclose(hat, [[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]], atol=1e-14)
 
 
 def random_parameters(model, rng):
@@ -270,7 +279,8 @@ def test_the_energy_changes_at_the_power_of_the_constraints(ball):
     error = float(np.max(np.abs(rate - powers[1:-1])) / np.max(np.abs(powers)))
     print(f'pumped ball: energy from {energies[0]:.3g} to {energies.max():.3g} J, power up to '
           f'{np.max(np.abs(powers)):.3g} W; dE/dt against the power: {error:.1e} relative')
-    assert energies.max() > 10 * energies[0] + 1.0 and error <= 1e-6
+    # central differences at h = 0.1 ms of a plate at ν = 20 rad/s: (νh)² ~ 4e-6
+    assert energies.max() > 10 * energies[0] + 1.0 and error <= 2e-5
     coarse = 1e-3
     unpowered = lambda x, u: (*terms(x, u)[:2], 0.0)  # noqa: E731
     faults = [energy_problem(unpowered, a, b, [0.0, 0.0], coarse) is not None

@@ -361,11 +361,12 @@ def load(path, reserved_parameters=()) -> SystemFile:
                         dict(reader.lines))
     _check_names(system)
     velocities = len(declaration.velocities)
+    kind, one = ('velocities', 'velocity') if attitudes else ('coordinates', 'coordinate')
     if len(constraints) + len(speeds) != velocities:
         raise system.error('speeds', None,
                            f'{len(constraints)} constraints and {len(speeds)} speeds for '
-                           f'{velocities} velocities: a chart needs one speed per '
-                           'velocity that the constraints leave free')
+                           f'{velocities} {kind}: a chart needs one speed per '
+                           f'{one} that the constraints leave free')
     return system
 
 
