@@ -13,7 +13,9 @@
   ẋ + β Ω̃(t) y and ẏ − β Ω̃(t) x are constant, and for ε = 0 the centre runs on a
   circle about r + e₃ × ṙ/(β Ω̃) (the text's circles); the energy E = T (inertial frame)
   changes at the power F_c·v₀ the generated ``energy_terms`` report, a run whose energy
-  the plate pumps is not faulted, and without that power its steps would be.
+  the plate pumps is not faulted, and without that power its steps would be;
+- a planar file with the time and no attitude (a knife edge on a moving belt) is
+  Lagrange–d'Alembert with its affine constraint too, published as a planar vehicle.
 """
 
 import functools
@@ -200,6 +202,51 @@ def test_the_ball_on_the_turning_plate_is_lagrange_dalembert_at_random_states(ba
     print(f'ball on the turning plate: largest scaled difference from Lagrange-d\'Alembert '
           f'{worst:.1e}')
     assert worst <= 1e-10
+
+
+BELT = """name: belt_skate
+coordinates: [x, y, phi]
+parameters:
+  mass: {symbol: m, default: 1.0, range: [0.1, 10.0], unit: kg}
+  inertia: {symbol: J, default: 0.1, range: [0.01, 1.0], unit: kg m^2}
+  belt: {symbol: c, default: 0.5, range: [-10.0, 10.0], unit: m/s}
+kinetic: m/2*(x_dot**2 + y_dot**2) + J/2*phi_dot**2
+constraints:   # the blade does not slip on a belt running along x at c sin t
+  - (x_dot - c*sin(t))*sin(phi) - y_dot*cos(phi)
+speeds:
+  v: x_dot*cos(phi) + y_dot*sin(phi)
+  phi_dot: phi_dot
+odometry: {x: x, y: y, yaw: phi}
+"""
+
+
+def test_a_planar_file_with_the_time_is_lagrange_dalembert_at_random_states(tmp_path, cache):
+    """Without an attitude: a knife edge on a belt, (x' − c sin t) sin φ − y' cos φ = 0."""
+    path = tmp_path / 'belt.yaml'
+    path.write_text(BELT)
+    belt = model_class(path, cache_directory=cache)
+    assert belt.state_names == ('x', 'y', 'phi', 'v', 'phi_dot', 't')
+    x, y, phi, t, m, j, c = sp.symbols('x y phi t m J c', real=True)
+    v = sp.symbols('x_dot y_dot phi_dot', real=True)
+    derived = AffineLagrangeDalembert(
+        m / 2 * (v[0]**2 + v[1]**2) + j / 2 * v[2]**2, [x, y, phi], v,
+        [(v[0] - c * sp.sin(t)) * sp.sin(phi) - v[1] * sp.cos(phi)], t, symbols=[m, j, c])
+    rng = np.random.default_rng(20)
+    worst = 0.0
+    for _ in range(100):
+        values = random_parameters(belt, rng)
+        px, py, angle, speed, turn, time = rng.uniform(-2, 2, 6)
+        cs, sn = math.cos(angle), math.sin(angle)
+        drift = values['belt'] * math.sin(time)
+        vx, vy = np.linalg.solve([[sn, -cs], [cs, sn]], [drift * sn, speed])
+        a, _ = derived(list(values.values()), time, [px, py, angle], [vx, vy, turn])
+        speed_rate = a[0] * cs + a[1] * sn + turn * (-vx * sn + vy * cs)
+        got = belt(**values).rates([px, py, angle, speed, turn, time], [])
+        worst = max(worst, scaled(got, [vx, vy, turn, speed_rate, a[2], 1.0]))
+    print(f'belt skate: largest scaled difference from Lagrange-d\'Alembert {worst:.1e}')
+    assert worst <= 1e-10
+    out = belt().outputs([0.0, 0.0, 0.3, 1.0, 0.5, 0.0])
+    assert out.linear_velocity[:2] == pytest.approx((1.0, 0.0)) and out.angular_velocity[2] == 0.5
 
 
 # --- the oracles of the text ----------------------------------------------------------
