@@ -84,11 +84,11 @@ def test_cart_pendulum_set_on_the_simulator_only_is_caught_and_followed(module_p
     first = report(module_probe, diagnostics, name)
     assert first['plant_source'] == f'from {ns}/cart_pendulum_sim', first
     assert first['plant_parameters'] == 'cart_mass=2 pendulum_mass=0.1 length=0.8 gravity=9.81'
-    # until the simulator's parameters arrive the stabiliser acts on its own plant (on a
-    # loaded machine several periods: seen 0.62 rad from the start at 0.5): caught all the
-    # same, and held near upright once the plant is the simulator's
+    # no command until the simulator's parameters arrive (the simulator in lock-step waits):
+    # the law of the true plant from the first period swings it to 0.559 rad from the start
+    # at 0.5 (acting on its own plant first swung it to 0.62), held near upright after
     worst = max(abs(j.position[1]) for j in joints)
-    assert worst < 0.8 and abs(joints[-1].position[1]) < 0.03, (worst, joints[-1].position)
+    assert worst < 0.57 and abs(joints[-1].position[1]) < 0.03, (worst, joints[-1].position)
 
     changed_at = stamp_seconds(joints[-1])
     assert module_probe.set_parameters(f'{ns}/cart_pendulum_sim', length=0.6)[0].successful

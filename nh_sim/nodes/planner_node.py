@@ -206,9 +206,12 @@ class PlannerNode(GuardedNode):
     def _take_plant(self, stamp: float) -> bool:
         """Effort actuation, at a measurement: ask for the plant's parameters while none are
         known and take those that came (logged once; until they come the plant is the own
-        one). False: the plant in force cannot be tracked."""
+        one). False: the plant in force cannot be tracked, or the plant node is asked and
+        silent for less than its timeout (no command before its answer)."""
         plant = self._plant_parameters
         plant.ask()
+        if not plant.ready:
+            return False
         if plant.take() is not None:
             before = {name: getattr(self._tracking.model, name) for name in plant.names}
             model = self._plant(self._p | plant.values)

@@ -13,8 +13,13 @@ that node only). The controller's own plant parameters are the fallback: with
 
 A controller asks (:meth:`PlantParameters.ask`) whenever a goal or a measurement comes
 and no plant values are known yet, and takes what came (:meth:`PlantParameters.take`) at
-a defined instant: the next measurement stamp; until then it acts on its own values (a
-free-running plant must not wait for an answer). What must wait for the plant (the gait
+a defined instant: the next measurement stamp. Until the first answer it does not command
+(while not :attr:`PlantParameters.ready`: no command is sent, so a simulator in lock-step waits and a
+free-running one holds its last command, zero at a start): acting on its own values for a
+plant that differs swung the cart–pendulum to 0.62 rad where the simulator's answer holds it
+to 0.559 from the start's 0.5 rad. A plant node silent for :data:`ANSWER_TIMEOUT` and not in
+the graph (or silent for :data:`PRESENT_TIMEOUT`) is taken as absent and the own values are
+used (said so). What must wait for the plant (the gait
 planner's goal) is handed on by ``on_ready`` as soon as the answer came or the node was
 silent for :data:`ANSWER_TIMEOUT`.
 :meth:`PlantParameters.report` is what
@@ -33,6 +38,8 @@ from rclpy.parameter_client import AsyncParameterClient
 from nh_sim.nodes.parameters import Spec
 
 ANSWER_TIMEOUT = 1.0  # s of steady time: a plant node silent this long is absent (for now)
+PRESENT_TIMEOUT = 10.0  # s of steady time: the same for a node in the graph (its services
+#                         can be found seconds after its topics on a loaded machine)
 SOURCES = ('node', 'own')
 
 
@@ -101,8 +108,16 @@ class PlantParameters:
         return self.remote is None or self.known or self._gave_up()
 
     def _gave_up(self) -> bool:
-        return self._silent_since is not None and \
-            time.monotonic() - self._silent_since >= ANSWER_TIMEOUT
+        """Silent for :data:`ANSWER_TIMEOUT` and not in the graph, or for
+        :data:`PRESENT_TIMEOUT` (a node of that name that does not answer)."""
+        if self._silent_since is None:
+            return False
+        silent = time.monotonic() - self._silent_since
+        return silent >= PRESENT_TIMEOUT or silent >= ANSWER_TIMEOUT and not self._in_graph()
+
+    def _in_graph(self) -> bool:
+        namespace, _, name = self.remote.rpartition('/')
+        return (name, namespace or '/') in self._node.get_node_names_and_namespaces()
 
     def ask(self) -> None:
         """A goal or a measurement came: ask the plant node for the parameters unless they
@@ -117,8 +132,9 @@ class PlantParameters:
         self._request()
 
     def _on_silence(self) -> None:
-        self._node.destroy_timer(self._give_up_timer)
-        if not self.known:
+        if self.known or self._gave_up():
+            self._node.destroy_timer(self._give_up_timer)
+        if not self.known and self._gave_up():
             self._on_ready()
 
     def _request(self) -> None:

@@ -208,9 +208,12 @@ class StabiliserNode(GuardedNode):
     def _take_plant(self, stamp: int) -> None:
         """At a measurement: ask for the plant's parameters while none are known and take
         those that came (re-designing the law, logged once); until they come the law is
-        the one of the own plant (a free-running plant must not wait for an answer)."""
+        the one of the own plant. False: not to act yet (the plant node asked and silent
+        for less than its timeout; see :mod:`nh_sim.nodes.plant_parameters`)."""
         plant = self._plant
         plant.ask()
+        if not plant.ready:
+            return False
         taken = plant.take()
         if taken is not None:
             before = {name: self._values[name] for name in plant.names}
@@ -222,6 +225,7 @@ class StabiliserNode(GuardedNode):
             else:
                 self._invalid = f'the plant {plant.source} makes the law invalid: {problem[1]}'
                 self.get_logger().error(f'{change}: {self._invalid}; not acting')
+        return True
 
     # --- measurements -------------------------------------------------------------
 
@@ -239,7 +243,10 @@ class StabiliserNode(GuardedNode):
         self._lateness.seen(stamp)
         if stamp == self._last_stamp and self._heard:
             return  # answered already
-        self._take_plant(stamp)
+        if not self._take_plant(stamp):
+            self._reason = f'waiting for the plant parameters of {self._plant.remote}'
+            self._report(self._reason)
+            return  # no command: a simulator in lock-step waits, a free-running one holds
         if self._invalid is not None:
             self._hold = None
             self._answer(stamp, 0.0, self._invalid)
