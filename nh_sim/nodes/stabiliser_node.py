@@ -41,7 +41,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import energy_shaping as shaping
-from nh_sim.control.closed_loop import feedback
+from nh_sim.control.closed_loop import feedback, predicted
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
@@ -312,6 +312,10 @@ class StabiliserNode(GuardedNode):
         """The zero-order hold in stamp time around :func:`feedback`."""
         if self._hold is not None and stamp - self._hold[0] < self._period_ns - HOLD_TOLERANCE_NS:
             return self._hold[1], None
+        delay = self._lateness.delay
+        if delay > 0.0:  # answers act late: the law on the state when this one takes effect
+            ahead = predicted(self._model, state, self._effort, delay)
+            state = state if ahead is None else ahead
         effort, reason = feedback(self._law, state, self._values['max_effort'])
         self._hold = (stamp, effort) if reason is None else None
         return effort, reason
@@ -366,6 +370,7 @@ class StabiliserNode(GuardedNode):
             'last_stamp': '' if last is None else f'{last * 1e-9:.9f}',
             'answered_stamps': str(self._answers),
             'control_rate': f'{self._values["control_rate"]:g}',
+            'predicted_ahead': f'{self._lateness.delay:.6g}',
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
