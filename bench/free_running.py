@@ -82,7 +82,9 @@ def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf):
     try:
         probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= horizon,
                        horizon / rtf + 120, f'{horizon} s of simulation')
-        report = diagnostics_of(diagnostics, f'{ns}/stabiliser')
+        seen = len(diagnostics)  # a report of the run's end
+        report = probe.wait_for(lambda: diagnostics_of(diagnostics[seen:], f'{ns}/stabiliser'),
+                                30, 'a report')
         angle = np.array([j.position[joint] for j in joints])
         return (f'max |angle| {np.max(np.abs(angle)):.3f}, at {horizon} s '
                 f'{angle[-1]:+.4f} rad; {_late(report)}; largest joint_states gap '

@@ -209,7 +209,7 @@ class PlannerNode(GuardedNode):
         one). False: the plant in force cannot be tracked, or the plant node is asked and
         silent for less than its timeout (no command before its answer)."""
         plant = self._plant_parameters
-        plant.ask()
+        plant.ask(stamp)
         if not plant.ready:
             return False
         if plant.take() is not None:

@@ -14,10 +14,11 @@ that node only). The controller's own plant parameters are the fallback: with
 A controller asks (:meth:`PlantParameters.ask`) whenever a goal or a measurement comes
 and no plant values are known yet, and takes what came (:meth:`PlantParameters.take`) at
 a defined instant: the next measurement stamp. Until the first answer it does not command
-(while not :attr:`PlantParameters.ready`: no command is sent, so a simulator in lock-step waits and a
-free-running one holds its last command, zero at a start): acting on its own values for a
-plant that differs swung the cart–pendulum to 0.62 rad where the simulator's answer holds it
-to 0.559 from the start's 0.5 rad. A plant node silent for :data:`ANSWER_TIMEOUT` and not in
+(while not :attr:`PlantParameters.ready`), so a simulator in lock-step waits (its stamps
+stand still): acting on its own values for a plant that differs swung the cart–pendulum to
+0.62 rad where the simulator's answer holds it to 0.559 from the start's 0.5 rad. A
+free-running plant does not wait: once the stamps went on :data:`STAMP_PATIENCE` without
+the answer, the controller acts on its own values until it comes (said so). A plant node silent for :data:`ANSWER_TIMEOUT` and not in
 the graph (or silent for :data:`PRESENT_TIMEOUT`) is taken as absent and the own values are
 used (said so). What must wait for the plant (the gait
 planner's goal) is handed on by ``on_ready`` as soon as the answer came or the node was
@@ -38,6 +39,8 @@ from rclpy.parameter_client import AsyncParameterClient
 from nh_sim.nodes.parameters import Spec
 
 ANSWER_TIMEOUT = 1.0  # s of steady time: a plant node silent this long is absent (for now)
+STAMP_PATIENCE = 0.1  # s of stamp time: a plant that runs on this long without the answer
+#                       is free-running; the controller acts on its own values meanwhile
 PRESENT_TIMEOUT = 10.0  # s of steady time: the same for a node in the graph (its services
 #                         can be found seconds after its topics on a loaded machine)
 SOURCES = ('node', 'own')
@@ -82,6 +85,7 @@ class PlantParameters:
         self._future = None
         self._asked_at = None         # steady time of the pending request
         self._silent_since = None     # steady time of the first unanswered request
+        self._stamps = None           # (first, newest) measurement stamp asked with (s)
         self._heard_since_request = set()
         self._on_ready = on_ready
         self._give_up_timer = None
@@ -104,8 +108,13 @@ class PlantParameters:
     @property
     def ready(self) -> bool:
         """Whether a controller may act on :attr:`values`: own values by choice, the node's,
-        or the node silent for :data:`ANSWER_TIMEOUT` (the own values, said so)."""
-        return self.remote is None or self.known or self._gave_up()
+        the node silent for :data:`ANSWER_TIMEOUT` (the own values, said so), or the
+        measurement stamps gone on for :data:`STAMP_PATIENCE` since the first
+        (:meth:`ask` with a stamp: a free-running plant does not wait for the answer)."""
+        return self.remote is None or self.known or self._gave_up() or self._impatient()
+
+    def _impatient(self) -> bool:
+        return self._stamps is not None and self._stamps[1] - self._stamps[0] >= STAMP_PATIENCE
 
     def _gave_up(self) -> bool:
         """Silent for :data:`ANSWER_TIMEOUT` and not in the graph, or for
@@ -119,12 +128,16 @@ class PlantParameters:
         namespace, _, name = self.remote.rpartition('/')
         return (name, namespace or '/') in self._node.get_node_names_and_namespaces()
 
-    def ask(self) -> None:
-        """A goal or a measurement came: ask the plant node for the parameters unless they
-        are known or being asked. The node is absent when still silent
-        :data:`ANSWER_TIMEOUT` after the first of these."""
+    def ask(self, stamp: float | None = None) -> None:
+        """A goal or a measurement (of ``stamp``, s) came: ask the plant node for the
+        parameters unless they are known or being asked. The node is absent when still
+        silent :data:`ANSWER_TIMEOUT` after the first of these."""
         if self.remote is None or self.known:
             return
+        if stamp is not None:
+            first = stamp if self._stamps is None or stamp < self._stamps[0] \
+                else self._stamps[0]
+            self._stamps = (first, stamp)
         if self._silent_since is None:
             self._silent_since = time.monotonic()
             self._give_up_timer = self._node.create_timer(
@@ -222,6 +235,8 @@ class PlantParameters:
             source = 'own'
         elif self._gave_up():
             source = f'own (no answer from {self.remote})'
+        elif self._impatient():
+            source = f'own (free-running, until {self.remote} answers)'
         else:
             source = f'waiting for {self.remote}'
         values = ' '.join(f'{name}={_text(self.values[name])}' for name in self.names)

@@ -205,13 +205,13 @@ class StabiliserNode(GuardedNode):
             self._invalid = None
         return SetParametersResult(successful=reason is None, reason=reason or '')
 
-    def _take_plant(self, stamp: int) -> None:
+    def _take_plant(self, stamp: int) -> bool:
         """At a measurement: ask for the plant's parameters while none are known and take
         those that came (re-designing the law, logged once); until they come the law is
         the one of the own plant. False: not to act yet (the plant node asked and silent
         for less than its timeout; see :mod:`nh_sim.nodes.plant_parameters`)."""
         plant = self._plant
-        plant.ask()
+        plant.ask(stamp * 1e-9)
         if not plant.ready:
             return False
         taken = plant.take()
