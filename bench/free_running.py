@@ -78,13 +78,17 @@ def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf):
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', '--params-file', config),
              NodeProcess(*sim_args, '-r', f'__ns:={ns}', '-p', 'lockstep:=false',
-                         '-p', f'real_time_factor:={rtf}')]
-    try:
+                         '-p', f'real_time_factor:={rtf}', '-p', 'paused:=true')]
+    try:  # started paused, run once the stabiliser has the plant: the loop, not the start-up
+        name = f'{ns}/stabiliser'
+        probe.wait_for(lambda: (r := diagnostics_of(diagnostics, name))
+                       and r['plant_source'].startswith('from'), 120, 'the plant')
+        assert probe.set_parameters(f'{ns}/{sim_args[0]}', paused=False)[0].successful
         probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= horizon,
                        horizon / rtf + 120, f'{horizon} s of simulation')
         seen = len(diagnostics)  # a report of the run's end
-        report = probe.wait_for(lambda: diagnostics_of(diagnostics[seen:], f'{ns}/stabiliser'),
-                                30, 'a report')
+        report = probe.wait_for(lambda: diagnostics_of(diagnostics[seen:], name), 30,
+                                'a report')
         angle = np.array([j.position[joint] for j in joints])
         return (f'max |angle| {np.max(np.abs(angle)):.3f}, at {horizon} s '
                 f'{angle[-1]:+.4f} rad; {_late(report)}; largest joint_states gap '
