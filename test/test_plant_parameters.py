@@ -18,12 +18,10 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
-from nh_sim.control.closed_loop import feedback, predicted, run_sampled
 from nh_sim.control.gait import GaitSettings, GaitSteering
-from nh_sim.models import CartPendulum, RollerRacer, UnicycleRotor
+from nh_sim.models import RollerRacer, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.lateness import WINDOW, Lateness
-from nh_sim.nodes.stabiliser_node import SPECS as STABILISER_SPECS, make_law
 from nh_sim.simulation import Simulation
 from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started
 
@@ -240,30 +238,3 @@ def test_answers_that_act_late_reach_the_goal_when_the_handlebar_is_predicted():
     state, miss = gait_run_with_delay(8, compensated=True, duration=50.0)
     assert state == 'arrived' and miss < 0.02, (state, miss)
 
-
-@pytest.mark.parametrize('system, x0, angle, delay, bound', [
-    ('unicycle', [0.1, 0, 0, 0, 0, 0, 0, 0, 0.5 * UnicycleRotor().critical_wheel_rate, 0], 0,
-     0.1, 0.12),
-    ('cart', [0.0, 0.5, 0.0, 0.0], 1, 0.05, 0.57)])
-def test_stabiliser_answers_that_act_late_hold_when_the_state_is_predicted(
-        system, x0, angle, delay, bound):
-    """A stabiliser that answers the newest measurement each ``delay`` of stamp time, its
-    answer acting ``delay`` later (the node behind a fast simulator): on the measured state
-    the unicycle falls at 0.1 s and the cart–pendulum at 0.05 s (|angle| > 1.5 rad);
-    predicted over the delay under the effort in force (closed_loop.predicted, the node's
-    own path) both are held (measured 0.118 rad from 0.1; 0.556 rad from 0.5)."""
-    model = UnicycleRotor() if system == 'unicycle' else CartPendulum()
-    law = make_law(model, {s.name: s.default for s in STABILISER_SPECS})
-    for predict in (False, True):
-        in_force = [np.zeros(len(model.input_names))] * 2  # (in force, sent)
-
-        def answer(_, x):
-            if predict:
-                x = predicted(model, x, in_force[1], delay)
-            u = np.zeros(len(model.input_names)) + feedback(law, x, 50.0)[0]
-            in_force[:] = in_force[1], u
-            return in_force[0]
-
-        _, states, _ = run_sampled(model, answer, 10.0, x0, 1e-3, delay)
-        worst = np.max(np.abs(states[:, angle]))
-        assert (worst < bound) if predict else not (worst < 1.5), (predict, worst)

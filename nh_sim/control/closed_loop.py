@@ -11,7 +11,6 @@ from __future__ import annotations
 import numpy as np
 
 from nh_sim.control.energy_shaping import saturate
-from nh_sim.integrators import rk4_step_floats
 from nh_sim.simulation import Simulation
 
 
@@ -39,25 +38,6 @@ def feedback(law, state, max_effort: float) -> tuple[float | np.ndarray, str | N
     if isinstance(effort, float):
         return saturate(effort, max_effort), None
     return np.clip(effort, -max_effort, max_effort), None
-
-
-PREDICTION_STEP = 0.005  # s: the largest RK4 step of :func:`predicted`
-
-
-def predicted(model, state, effort, delay: float) -> np.ndarray:
-    """The state ``delay`` (s) after ``state`` under the held ``effort``: where the plant
-    will be when an answer computed now takes effect, for a controller whose answers act
-    ``delay`` late (its measured lateness). RK4 steps of at most :data:`PREDICTION_STEP`
-    on the model's own equations (dynamic mode); None where they fail on the way (a state
-    outside their domain, an overflow)."""
-    steps = max(1, int(np.ceil(delay / PREDICTION_STEP)))
-    x, u = [float(v) for v in state], [float(v) for v in np.atleast_1d(effort)]
-    try:
-        for _ in range(steps):
-            x = rk4_step_floats(lambda t, x, u: model.rates(x, u), 0.0, x, u, delay / steps)
-    except (ValueError, OverflowError, ZeroDivisionError):
-        return None
-    return np.array(x) if all(np.isfinite(x)) else None
 
 
 def run_sampled(model, answer, duration: float, x0=None, dt: float = 1e-3,

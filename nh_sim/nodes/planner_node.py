@@ -141,7 +141,9 @@ class PlannerNode(GuardedNode):
         # effort actuation is model-based: its plant is read from the simulator node
         self._plant_parameters = PlantParameters(
             self, [p.name for p in self._plant_class.parameters], self._p,
-            self._p['plant_node'], self._p['plant_source'] if self._effort else 'own')
+            self._p['plant_node'], self._p['plant_source'] if self._effort else 'own',
+            self._guard('plant parameters', self._on_plant_ready))
+        self._waiting_odom = None  # the odometry that waited for the plant
         self._plant_problem = None  # why the plant in force cannot be tracked
         self._lateness = Lateness(self._p['max_lateness'])
         # the Heisenberg plant's poses and goals are positions (x, y, z), without heading
@@ -224,6 +226,10 @@ class PlannerNode(GuardedNode):
                 self.get_logger().error(f'{change}: {model}; not commanding')
         return self._plant_problem is None
 
+    def _on_plant_ready(self) -> None:
+        if self._waiting_odom is not None:
+            self._on_odom(self._waiting_odom)
+
     def _report(self, level: str, text: str) -> None:
         if level == 'warning':  # rclpy wants one severity per call site
             self.get_logger().warning(text)
@@ -258,7 +264,11 @@ class PlannerNode(GuardedNode):
             pose, velocity = (position.x, position.y, yaw), (twist.linear.x, twist.angular.z)
         if self._effort:
             if not self._take_plant(stamp):
-                return  # the plant in force cannot be tracked (said in diagnostics)
+                # the plant in force cannot be tracked (said in diagnostics), or its answer
+                # is awaited: this odometry is answered when it comes
+                self._waiting_odom = msg
+                return
+            self._waiting_odom = None
             self._act(self._tracking.on_measurement(stamp, pose, velocity, moving,
                                                     self._heard()), msgs.stamp_ns(msg))
         else:

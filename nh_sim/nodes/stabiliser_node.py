@@ -41,7 +41,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import energy_shaping as shaping
-from nh_sim.control.closed_loop import feedback, predicted
+from nh_sim.control.closed_loop import feedback
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
@@ -143,7 +143,8 @@ class StabiliserNode(GuardedNode):
             raise ParameterError(*problem)
         self._invalid = None  # why the plant in force makes the law invalid
         self._plant = PlantParameters(self, [p.name for p in self._model_class.parameters],
-                                      values, values['plant_node'], values['plant_source'])
+                                      values, values['plant_node'], values['plant_source'],
+                                      self._guard('plant parameters', self._on_plant_ready))
         self._lateness = Lateness(values['max_lateness'])
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._latest = {}  # topic -> (stamp in ns, message)
@@ -226,6 +227,13 @@ class StabiliserNode(GuardedNode):
                 self._invalid = f'the plant {plant.source} makes the law invalid: {problem[1]}'
                 self.get_logger().error(f'{change}: {self._invalid}; not acting')
         return True
+
+    def _on_plant_ready(self) -> None:
+        """The plant answered (or its node was silent too long): the newest measurement,
+        which waited for it, is answered now."""
+        if self._latest:
+            topic, (_, msg) = max(self._latest.items(), key=lambda item: item[1][0])
+            self._on_measurement(topic, msg)
 
     # --- measurements -------------------------------------------------------------
 
@@ -312,10 +320,6 @@ class StabiliserNode(GuardedNode):
         """The zero-order hold in stamp time around :func:`feedback`."""
         if self._hold is not None and stamp - self._hold[0] < self._period_ns - HOLD_TOLERANCE_NS:
             return self._hold[1], None
-        delay = self._lateness.delay
-        if delay > 0.0:  # answers act late: the law on the state when this one takes effect
-            ahead = predicted(self._model, state, self._effort, delay)
-            state = state if ahead is None else ahead
         effort, reason = feedback(self._law, state, self._values['max_effort'])
         self._hold = (stamp, effort) if reason is None else None
         return effort, reason
@@ -370,7 +374,6 @@ class StabiliserNode(GuardedNode):
             'last_stamp': '' if last is None else f'{last * 1e-9:.9f}',
             'answered_stamps': str(self._answers),
             'control_rate': f'{self._values["control_rate"]:g}',
-            'predicted_ahead': f'{self._lateness.delay:.6g}',
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
