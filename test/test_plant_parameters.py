@@ -126,7 +126,8 @@ def test_unicycle_with_a_heavier_rotor_on_the_simulator_only_is_held(module_prob
                              initial_state=x0, **FAST))
     module_probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= 10.0, 90.0,
                           '10 s of simulation')
-    held = report(module_probe, diagnostics, f'{ns}/stabiliser')
+    held = report(module_probe, diagnostics, f'{ns}/stabiliser',
+                  lambda r: r['acting'] == 'True', what='acting')  # a report of the run
     assert 'rotor_inertia=0.03' in held['plant_parameters'], held
     tilt = np.array([j.position[2] for j in joints])
     print(f'unicycle, rotor_inertia 0.03 read from the simulator: max |theta| '
