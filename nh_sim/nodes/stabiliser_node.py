@@ -143,7 +143,8 @@ class StabiliserNode(GuardedNode):
             raise ParameterError(*problem)
         self._invalid = None  # why the plant in force makes the law invalid
         self._plant = PlantParameters(self, [p.name for p in self._model_class.parameters],
-                                      values, values['plant_node'], values['plant_source'])
+                                      values, values['plant_node'], values['plant_source'],
+                                      self._guard('plant parameters', self._on_plant_ready))
         self._lateness = Lateness(values['max_lateness'])
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._latest = {}  # topic -> (stamp in ns, message)
@@ -205,12 +206,15 @@ class StabiliserNode(GuardedNode):
             self._invalid = None
         return SetParametersResult(successful=reason is None, reason=reason or '')
 
-    def _take_plant(self, stamp: int) -> None:
+    def _take_plant(self, stamp: int) -> bool:
         """At a measurement: ask for the plant's parameters while none are known and take
         those that came (re-designing the law, logged once); until they come the law is
-        the one of the own plant (a free-running plant must not wait for an answer)."""
+        the one of the own plant. False: not to act yet (the plant node asked and silent
+        for less than its timeout; see :mod:`nh_sim.nodes.plant_parameters`)."""
         plant = self._plant
-        plant.ask()
+        plant.ask(stamp * 1e-9)
+        if not plant.ready:
+            return False
         taken = plant.take()
         if taken is not None:
             before = {name: self._values[name] for name in plant.names}
@@ -222,6 +226,14 @@ class StabiliserNode(GuardedNode):
             else:
                 self._invalid = f'the plant {plant.source} makes the law invalid: {problem[1]}'
                 self.get_logger().error(f'{change}: {self._invalid}; not acting')
+        return True
+
+    def _on_plant_ready(self) -> None:
+        """The plant answered (or its node was silent too long): the newest measurement,
+        which waited for it, is answered now."""
+        if self._latest:
+            topic, (_, msg) = max(self._latest.items(), key=lambda item: item[1][0])
+            self._on_measurement(topic, msg)
 
     # --- measurements -------------------------------------------------------------
 
@@ -239,7 +251,10 @@ class StabiliserNode(GuardedNode):
         self._lateness.seen(stamp)
         if stamp == self._last_stamp and self._heard:
             return  # answered already
-        self._take_plant(stamp)
+        if not self._take_plant(stamp):
+            self._reason = f'waiting for the plant parameters of {self._plant.remote}'
+            self._report(self._reason)
+            return  # no command: a simulator in lock-step waits, a free-running one holds
         if self._invalid is not None:
             self._hold = None
             self._answer(stamp, 0.0, self._invalid)
