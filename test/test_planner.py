@@ -181,8 +181,10 @@ def test_no_flags_goal_reached_answering_each_odometry_once(loop, probe):
     assert 0.6 * len(answered) <= len(commands) <= 1.02 * len(answered)
     # the optimum of (1.8.6)-(1.8.8) is sinusoidal (a circle, 1.8.19): so is the heading x1
     times = np.array([stamp_seconds(p) for p in plan.poses]) - first
-    heading = np.array([2 * math.atan2(p.pose.orientation.z, p.pose.orientation.w)
-                        for p in plan.poses])
+    # (unwrapped: a disk that turned before starts from a heading of 2π, say, and a
+    # quaternion and its negative are one attitude)
+    heading = np.unwrap([2 * math.atan2(p.pose.orientation.z, p.pose.orientation.w)
+                         for p in plan.poses])
     assert sinusoid_residual(heading, times) < 1e-6
     print(f'no flags, rtf 1: error {error[0]:.3e} m {error[1]:.3e} rad, corrections '
           f"{status['corrections']}")

@@ -57,12 +57,12 @@ def run(tmp_path_factory):
         probe.wait_for(recording_all, 20.0, 'the recorder recording all its topics')
         marks = {topic: len(box) for topic, box in boxes.items()}
         sent = []
-        for k in range(40):  # 40 commands, each one different, one per odometry period
+        for k in range(40):  # 40 commands, each one different, each for 3 odometry periods
             msg = Twist()
             msg.linear.x, msg.angular.z = 0.2 + 0.005 * k, 0.8
             pub.publish(msg)
             sent.append(msg)
-            probe.wait_messages(f'{NS}/odom', 1)
+            probe.wait_messages(f'{NS}/odom', 3)
         probe.wait_messages(f'{NS}/odom', 2)
         assert sim.stop() == 0, sim.output()
         # the last messages have reached the recorder once its count stands still over two
