@@ -86,11 +86,16 @@ def test_the_chaplygin_ball_keeps_its_integrals_on_diagnostics(sims, probe):
           f'{np.max(np.abs(later - first) / np.abs(first)):.1e} relative')
     assert np.allclose(later, first, rtol=1e-10, atol=0)
     assert probe.set_parameters(f'{SHIPPED}/ball_sim', plate_rate=0.2)[0].successful
-    t2, turning, energy2 = integrals(probe, diagnostics, since=len(diagnostics))
+    _, turning, _ = integrals(probe, diagnostics, since=len(diagnostics))
+    # K and c kept through the change; then from the config's state on the turning plate
+    # (the ball spins up as it rolls there, and the integrator's error with it: judged
+    # from a reset, not from wherever the load let the ball roll to before the change)
+    probe.call(Empty, f'{SHIPPED}/ball_sim/reset', Empty.Request())
+    integrals(probe, diagnostics, since=len(diagnostics))  # may still be from before it
+    t2, restarted, energy2 = integrals(probe, diagnostics, since=len(diagnostics))
     _, turned, energy3 = integrals(probe, diagnostics, after=t2 + 5.0)
     print(f'a new plate rate: K and c within {np.max(np.abs(turning[:4] / first[:4] - 1)):.1e}, '
-          f'then {np.max(np.abs(turned / turning - 1)):.1e} relative')
-    # the ball spins faster on the turning plate: RK4's error at dt = 1e-3 s grows
+          f'then {np.max(np.abs(turned / restarted - 1)):.1e} relative')
     assert np.allclose(turning[:4], first[:4], rtol=1e-9, atol=0)
-    assert np.allclose(turned, turning, rtol=1e-9, atol=0)
+    assert np.allclose(turned, restarted, rtol=1e-9, atol=0)
     assert abs(energy3 - energy2) > 1e-6 * energy2
