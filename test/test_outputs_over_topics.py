@@ -186,11 +186,12 @@ def test_noisy_odom_statistics_dead_reckoning_covariances_and_run_time_changes(p
         since = len(odom)
 
         def truth_again():  # ten odom in a row that are the truth at their stamps (messages
-            exact = by_stamp(truth)  # published before the change may still be on their way)
-            tail = odom[since:][-10:]
-            return len(tail) == 10 and all(
-                stamp_seconds(m) in exact and np.array_equal(
-                    pose_twist(m), pose_twist(exact[stamp_seconds(m)])) for m in tail) and tail
+            # published before the change may still be on their way), among those whose
+            # ground truth has come (at 5x real time the one topic can run behind the other)
+            exact = by_stamp(truth)
+            tail = [m for m in odom[since:] if stamp_seconds(m) in exact][-10:]
+            return len(tail) == 10 and all(np.array_equal(
+                pose_twist(m), pose_twist(exact[stamp_seconds(m)])) for m in tail) and tail
         for message in probe.wait_for(truth_again, 30.0, 'odom to be the truth'):
             assert list(message.twist.covariance) == list(
                 by_stamp(truth)[stamp_seconds(message)].twist.covariance)

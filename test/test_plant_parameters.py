@@ -49,6 +49,12 @@ def test_gait_planner_with_no_flags_reads_the_drag_and_steers(module_probe, proc
     processes.append(started('roller_racer_sim', ns, mode='dynamic', wheel_damping=0.1,
                              **FAST))
     module_probe.wait_for(lambda: odom, 30.0, 'odometry')
+    # the goal once the planner holds the simulator's plant (on a loaded machine its
+    # parameter services can be found after its odometry: on its own drag-free plant the
+    # planner refuses the goal)
+    report(module_probe, diagnostics, f'{ns}/gait_planner',
+           lambda r: r.get('plant_source') == f'from {ns}/roller_racer_sim', 60.0,
+           'the simulator\'s plant')
     module_probe.publisher(PoseStamped, f'{ns}/goal_pose', 30.0).publish(goal_msg(1.0, 0.3))
     module_probe.wait_for(lambda: len(efforts) > 50 and stamp_seconds(odom[-1]) > 1.0, 60.0,
                           'the gait under way')
@@ -106,9 +112,15 @@ def test_cart_pendulum_set_on_the_simulator_only_is_caught_and_followed(module_p
     refused = report(module_probe, diagnostics, name, lambda r: 'invalid' in r['reason'],
                      what='the law stopped')
     assert 'kappa' in refused['reason'] and refused['acting'] == 'False', refused
+    # efforts sent before the stop may still be on their way behind the report: from the
+    # first zero answer on, every answer is zero
     count = len(efforts)
-    module_probe.wait_for(lambda: len(efforts) > count + 5, 30.0, 'answers after the stop')
-    assert all(e.data[0] == 0.0 for e in efforts[count + 1:])
+
+    def first_zero():
+        return next((k for k in range(count, len(efforts)) if efforts[k].data[0] == 0.0), None)
+    module_probe.wait_for(lambda: (k := first_zero()) is not None and len(efforts) > k + 5,
+                          30.0, 'zero answers after the stop')
+    assert all(e.data[0] == 0.0 for e in efforts[first_zero():])
 
 
 def test_unicycle_with_a_heavier_rotor_on_the_simulator_only_is_held(module_probe,
