@@ -4,7 +4,7 @@ Before anything imports rclpy: DDS discovery is confined to this host and the
 session gets its own random ROS domain, so parallel runs never cross and no
 discovery traffic reaches the external network. ``NH_SIM_TEST_DOMAIN_ID`` chooses
 the domain instead (for runs side by side that must not meet). Under pytest-xdist
-(``-n 3``, the default in pytest.ini) worker k runs in domain base + 10 k, so the
+(``-n 2``, the default in pytest.ini; ``-n 3`` works the same) worker k runs in domain base + 10 k, so the
 workers' nodes never meet either: with ``NH_SIM_TEST_DOMAIN_ID=52``, domains 52, 62, 72.
 """
 
