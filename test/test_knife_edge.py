@@ -252,11 +252,13 @@ def test_vakonomic_knife_edge_over_topics(knife_sims, probe):
     assert parameter(probe, node, 'state_names') == \
         ['x', 'y', 'phi', 'x_dot', 'y_dot', 'phi_dot', 'lambda']
     probe.wait_for(lambda: odom, 10.0, 'odom')  # subscribed before the reset's publish
+    before = stamp_seconds(odom[-1])  # the start's state (at rest at 0) is older than this
     probe.call(Empty, f'{node}/reset', Empty.Request())  # the state restarts, the clock not
 
     def reset_index():
-        found = [k for k, m in enumerate(odom) if m.pose.pose.position.x == 0.0
-                 and m.pose.pose.position.y == 0.0 and m.twist.twist.linear.x == 0.0]
+        found = [k for k, m in enumerate(odom) if stamp_seconds(m) >= before
+                 and m.pose.pose.position.x == 0.0 and m.pose.pose.position.y == 0.0
+                 and m.twist.twist.linear.x == 0.0]
         return found[-1] if found else None
     probe.wait_for(lambda: reset_index() is not None, 10.0, 'the reset state')
     t0 = stamp_seconds(odom[reset_index()])

@@ -55,6 +55,12 @@ def run(tmp_path_factory):
             status = diagnostics_of(diagnostics, f'{NS}/recorder') or {}
             return status.get('_message') == 'recording' and int(status['messages']) > 0
         probe.wait_for(recording_all, 20.0, 'the recorder recording all its topics')
+        # the live window opens once both recorders are in the graph on every topic the
+        # simulator publishes, and a few periods later (a message the simulator sent before
+        # it matched a recorder's reader never reaches that recorder)
+        probe.wait_for(lambda: all(probe.node.count_subscribers(topic) >= 3 for topic in boxes),
+                       20.0, 'both recorders subscribed')
+        probe.wait_messages(f'{NS}/odom', 5)
         marks = {topic: len(box) for topic, box in boxes.items()}
         sent = []
         for k in range(40):  # 40 commands, each one different, each for 3 odometry periods
