@@ -21,11 +21,13 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
-from rcl_interfaces.srv import SetParameters
+from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
 
 # a deep queue: a probe slowed by a busy machine takes late rather than loses (a reliable
 # writer's samples are acknowledged once in this queue, and the oldest give way when full)
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+IDEMPOTENT_SERVICES = (GetParameters, ListParameters, DescribeParameters, SetParameters)
+ASK_AGAIN_AFTER = 5.0  # s without an answer to a parameter query
 BIN = Path(sys.executable).parent
 REPO = Path(__file__).resolve().parents[1]
 
@@ -136,12 +138,27 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.01)
 
     def call(self, srv_type, name: str, request, timeout: float = 10.0):
+        """The answer of service ``name``. A query of parameters (idempotent) is asked
+        again every few seconds until answered: a service can be ready before its
+        response writer has matched this client's reader, and an answer sent then is
+        lost (seen with 20 nodes starting at once on a busy machine). Other requests
+        (``~/step``, ``~/reset``) are sent once."""
         client = self.node.create_client(srv_type, name)
         try:
             self.wait_for(client.service_is_ready, timeout, f'service {name}')
-            future = client.call_async(request)
-            self.wait_for(future.done, timeout, f'the answer of {name}')
-            return future.result()
+            futures = [client.call_async(request)]
+            if srv_type in IDEMPOTENT_SERVICES:
+                deadline = time.monotonic() + timeout
+                while not any(f.done() for f in futures) and time.monotonic() < deadline:
+                    try:
+                        self.wait_for(lambda: any(f.done() for f in futures),
+                                      min(ASK_AGAIN_AFTER, max(deadline - time.monotonic(), 0.0)),
+                                      f'the answer of {name}')
+                    except AssertionError:
+                        futures.append(client.call_async(request))
+            self.wait_for(lambda: any(f.done() for f in futures), timeout,
+                          f'the answer of {name}')
+            return next(f for f in futures if f.done()).result()
         finally:
             self.node.destroy_client(client)
 
