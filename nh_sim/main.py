@@ -22,6 +22,7 @@ from nh_sim.nodes.parameters import ParameterError
 
 
 STOP_LATENCY = 0.1  # s: at most this long from SIGINT/SIGTERM to the end of the spin
+SHUTDOWN_LIMIT = 10.0  # s: at most this long from the end of the spin to the exit
 
 
 class StopRequest:
@@ -85,10 +86,15 @@ def run_node(executable: str, make_node, args=None) -> int:
         while not stop.requested and executor.context.ok():
             executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
+        # bounded: a teardown stuck in the middleware (seen once: 30 s in rcl's node
+        # destruction, 17 nodes stopped at once on a loaded machine) ends the process
+        # after SHUTDOWN_LIMIT s with every thread's stack on stderr and exit code 1
+        faulthandler.dump_traceback_later(SHUTDOWN_LIMIT, exit=True)
         if executor is not None:
             executor.shutdown(timeout_sec=1.0)
         destroy_nodes(rclpy.get_default_context())
         rclpy.try_shutdown()
+        faulthandler.cancel_dump_traceback_later()
     return 0
 
 

@@ -68,5 +68,6 @@ def processes():
     each must exit 0."""
     running = []
     yield running
-    codes = [p.stop() for p in running]
+    from rosutil import stop_all
+    codes = stop_all(running)
     assert all(code == 0 for code in codes), [p.output()[-2000:] for p in running]

@@ -138,29 +138,38 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.01)
 
     def call(self, srv_type, name: str, request, timeout: float = 10.0):
-        """The answer of service ``name``. A query of parameters (idempotent) is asked
-        again every few seconds until answered: a service can be ready before its
-        response writer has matched this client's reader, and an answer sent then is
-        lost (seen with 20 nodes starting at once on a busy machine). Other requests
-        (``~/step``, ``~/reset``) are sent once."""
-        client = self.node.create_client(srv_type, name)
+        """The answer of service ``name`` (see :meth:`call_all`)."""
+        return self.call_all(srv_type, {name: request}, timeout)[name]
+
+    def call_all(self, srv_type, requests: dict, timeout: float = 10.0) -> dict:
+        """The answers {name: response} of the services ``requests`` {name: request}, asked
+        at once, within ``timeout`` s. A query of parameters (idempotent) still unanswered
+        after a few seconds is asked again: a service can be ready before its response
+        writer has matched this client's reader, and an answer sent then is lost (seen with
+        20 nodes starting at once on a busy machine). Other requests (``~/step``,
+        ``~/reset``) are sent once."""
+        clients = {name: self.node.create_client(srv_type, name) for name in requests}
         try:
-            self.wait_for(client.service_is_ready, timeout, f'service {name}')
-            futures = [client.call_async(request)]
-            if srv_type in IDEMPOTENT_SERVICES:
-                deadline = time.monotonic() + timeout
-                while not any(f.done() for f in futures) and time.monotonic() < deadline:
-                    try:
-                        self.wait_for(lambda: any(f.done() for f in futures),
-                                      min(ASK_AGAIN_AFTER, max(deadline - time.monotonic(), 0.0)),
-                                      f'the answer of {name}')
-                    except AssertionError:
-                        futures.append(client.call_async(request))
-            self.wait_for(lambda: any(f.done() for f in futures), timeout,
-                          f'the answer of {name}')
-            return next(f for f in futures if f.done()).result()
+            self.wait_for(lambda: all(c.service_is_ready() for c in clients.values()),
+                          timeout, f'services {sorted(clients)}')
+            futures = {name: [clients[name].call_async(r)] for name, r in requests.items()}
+            asked = time.monotonic()
+
+            def answered() -> bool:
+                nonlocal asked
+                waiting = [n for n, fs in futures.items() if not any(f.done() for f in fs)]
+                if waiting and srv_type in IDEMPOTENT_SERVICES \
+                        and time.monotonic() - asked >= ASK_AGAIN_AFTER:
+                    for name in waiting:
+                        futures[name].append(clients[name].call_async(requests[name]))
+                    asked = time.monotonic()
+                return not waiting
+            self.wait_for(answered, timeout, f'the answers of {sorted(clients)}')
+            return {name: next(f for f in fs if f.done()).result()
+                    for name, fs in futures.items()}
         finally:
-            self.node.destroy_client(client)
+            for client in clients.values():
+                self.node.destroy_client(client)
 
     def set_parameters(self, node_name: str, **values):
         """Set parameters of a remote node; returns the list of SetParametersResult."""
@@ -171,6 +180,51 @@ class Probe:
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=1.0)
         self.node.destroy_node()
+
+
+def assert_declare(probe, expected: dict) -> None:
+    """The parameter services of each running node {full name: rows} answer exactly its
+    ``rows`` (:class:`nh_sim.nodes.interface.ParameterInfo` fields as dicts: name, type,
+    default, description, read_only, low, high, constraints), in order; rclpy's own
+    parameters aside. The nodes are asked at once."""
+    from rclpy.parameter import parameter_value_to_python
+    from nh_sim.nodes.interface import TYPE_NAMES
+    listed = probe.call_all(ListParameters, {f'{node}/list_parameters': ListParameters.Request()
+                                             for node in expected}, timeout=60.0)
+    names = {node: [n for n in listed[f'{node}/list_parameters'].result.names
+                    if n not in ('use_sim_time', 'start_type_description_service')]
+             for node in expected}
+    for node, rows in expected.items():
+        assert names[node] == [row['name'] for row in rows], (node, names[node])
+    described = probe.call_all(DescribeParameters, {
+        f'{node}/describe_parameters': DescribeParameters.Request(names=names[node])
+        for node in expected}, timeout=60.0)
+    values = probe.call_all(GetParameters, {
+        f'{node}/get_parameters': GetParameters.Request(names=names[node])
+        for node in expected}, timeout=60.0)
+    for node, rows in expected.items():
+        for row, descriptor, value in zip(rows,
+                                          described[f'{node}/describe_parameters'].descriptors,
+                                          values[f'{node}/get_parameters'].values):
+            ranges = descriptor.floating_point_range or descriptor.integer_range
+            seen = {'type': TYPE_NAMES[descriptor.type], 'description': descriptor.description,
+                    'read_only': descriptor.read_only,
+                    'low': ranges[0].from_value if ranges else None,
+                    'high': ranges[0].to_value if ranges else None,
+                    'constraints': descriptor.additional_constraints}
+            assert {k: row[k] for k in seen} == seen, (node, row['name'])
+            python = parameter_value_to_python(value)
+            assert same_value(row['default'], list(python) if value.type >= 5 else python), \
+                (node, row['name'], row['default'])
+
+
+def same_value(a, b) -> bool:
+    """Parameter values equal (floats to 1e-12 relative, lists entry by entry)."""
+    if isinstance(a, list):
+        return len(a) == len(b) and all(same_value(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) or isinstance(b, float):
+        return math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
+    return a == b
 
 
 def diagnostics_of(messages, name_part: str) -> dict | None:
@@ -214,18 +268,32 @@ class NodeProcess:
         return Path(self.log.name).read_text(errors='replace')
 
     def stop(self, timeout: float = 30.0) -> int:
-        """SIGINT to the group, then SIGKILL if it does not exit in ``timeout``."""
+        """SIGINT to the group; if it does not exit in ``timeout``, SIGABRT (the
+        executables' faulthandler writes every thread's stack to the output: where it hung),
+        then SIGKILL."""
         if self.process.poll() is None:
             os.killpg(self.process.pid, signal.SIGINT)
             try:
                 self.process.wait(timeout)
             except subprocess.TimeoutExpired:
-                os.killpg(self.process.pid, signal.SIGKILL)
-                self.process.wait(timeout)
+                os.killpg(self.process.pid, signal.SIGABRT)
+                try:
+                    self.process.wait(5.0)
+                except subprocess.TimeoutExpired:
+                    os.killpg(self.process.pid, signal.SIGKILL)
+                    self.process.wait(timeout)
         self.log.close()
         self._final_output = self.output()
         os.unlink(self.log.name)
         return self.process.returncode
+
+
+def stop_all(processes) -> list[int]:
+    """Stop ``processes`` (NodeProcess) one after the other (:meth:`NodeProcess.stop`);
+    their exit codes, in order. Not all at once: with 17 nodes sent SIGINT together on a
+    loaded machine, one hung 30 s in rcl's node destruction (1 time in about 60 such
+    stops)."""
+    return [process.stop() for process in processes]
 
 
 def run_to_exit(executable: str, *ros_args: str, timeout: float = 30.0):

@@ -10,7 +10,7 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty
 
-from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds, started
+from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds, started, stop_all
 
 LOCKSTEP, SHIPPED = '/test_ball_lockstep', '/test_ball_shipped'
 MASS, RADIUS, K2 = 2.0, 0.1, 0.004  # a solid ball: k² = 2a²/5
@@ -23,14 +23,15 @@ INTEGRALS = ('spin_momentum', 'contact_momentum_x', 'contact_momentum_y',
 @pytest.fixture(scope='module')
 def sims():
     processes = {
-        'lockstep': started('ball_sim', LOCKSTEP, lockstep=True, mass=MASS, radius=RADIUS,
+        'lockstep': started('ball_sim', LOCKSTEP, lockstep=True, real_time_factor=0.0,
+                            mass=MASS, radius=RADIUS,
                             inertia=[MASS * K2] * 3, initial_state=START,
                             cmd_vel_timeout=1000.0),
         'shipped': NodeProcess('ball_sim', '--params-file', str(REPO / 'config/ball_sim.yaml'),
                                '-r', f'__ns:={SHIPPED}', '-p', 'real_time_factor:=5.0'),
     }
     yield processes
-    codes = {name: p.stop() for name, p in processes.items()}
+    codes = dict(zip(processes, stop_all(processes.values())))
     assert all(code == 0 for code in codes.values()), codes
 
 

@@ -17,7 +17,7 @@ from sensor_msgs.msg import JointState
 from nh_sim.control.closed_loop import run_closed_loop
 from nh_sim.models import CartPendulum
 from nh_sim.nodes.stabiliser_node import SPECS, make_law
-from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started
+from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started, stop_all
 
 JUDGED_AT = 5.0  # s of simulation time: the full law has |phi| ~ 3e-3 rad by then
 CART_CONFIG = ('--params-file', 'config/cart_pendulum_sim.yaml')
@@ -39,7 +39,7 @@ def recorded(probe, msg_type, topic):
 
 
 def stop(*processes):
-    codes = [p.stop() for p in processes]
+    codes = stop_all(processes)
     assert all(code == 0 for code in codes), [(code, p.output()[-2000:])
                                               for code, p in zip(codes, processes)]
 

@@ -3,14 +3,15 @@ generated tables are what the running nodes declare.
 
 One build per session (``docs``, the slow part: it builds every executable's node once
 and derives the declared systems' equations, cached). The tables it renders are also
-written as _static/nh_sim_interface.json; the started executables' parameter services
-(ListParameters, DescribeParameters, GetParameters) must answer exactly those rows.
+written as _static/nh_sim_interface.json: each is what its node built here declares, and
+the started executables' parameter services (ListParameters, DescribeParameters,
+GetParameters) answer exactly those rows (the variants here, the executables started with
+no flags in test_user_starts).
 """
 
 from __future__ import annotations
 
 import json
-import math
 import re
 import shlex
 import shutil
@@ -19,11 +20,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters
-from rclpy.parameter import parameter_value_to_python
 
 from nh_sim.nodes import interface
-from rosutil import REPO, NodeProcess
+from rosutil import REPO, NodeProcess, assert_declare, same_value, stop_all
 
 DOC = REPO / 'doc'
 EXAMPLES = sorted((REPO / 'examples').glob('*.py'))
@@ -70,56 +69,38 @@ def test_every_declared_system_has_its_equations_on_a_page(docs):
     assert page.count('\\begin{aligned}') >= 3 * len(names)
 
 
-def _value(msg):
-    """The Python value of an rcl_interfaces/ParameterValue (arrays as lists)."""
-    value = parameter_value_to_python(msg)
-    return list(value) if msg.type >= 5 else value
-
-
-def _same(a, b) -> bool:
-    if isinstance(a, list):
-        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
-    if isinstance(a, float) or isinstance(b, float):
-        return math.isclose(a, b, rel_tol=1e-12, abs_tol=0.0)
-    return a == b
-
-
-def test_started_nodes_describe_exactly_the_built_tables(docs, module_probe, tmp_path):
-    """Every executable (and every variant a page shows), started as users start it with
-    the page's -p settings: its parameter services answer the table's rows, in order."""
+def test_the_tables_are_what_the_nodes_build(docs):
+    """Every rendered table is what its executable's node, built here with the page's -p
+    settings, declares (test_user_starts asks the started executables the same rows)."""
     _, tables = docs
-    namespaces = {key: f'/test_docs_{i}' for i, key in enumerate(tables)}
+    for key, table in tables.items():
+        built = interface.interface(table['executable'], table['overrides'])
+        rows = [{k: v for k, v in row.items() if k != 'unit'} for row in table['parameters']]
+        assert [r['name'] for r in rows] == [p.name for p in built.parameters], key
+        for row, parameter in zip(rows, built.parameters):
+            assert same_value(row['default'], parameter.default), (key, row['name'])
+            assert {k: v for k, v in row.items() if k != 'default'} == \
+                {k: v for k, v in vars(parameter).items() if k != 'default'}, (key, row['name'])
+
+
+def test_started_variants_describe_exactly_their_tables(docs, module_probe, tmp_path):
+    """Every variant a page shows (its -p settings), started as users start it with those
+    settings: its parameter services answer the table's rows, in order (the executables
+    started with no flags are asked in test_user_starts)."""
+    _, tables = docs
+    variants = {key: table for key, table in tables.items() if table['overrides']}
+    namespaces = {key: f'/test_docs_{i}' for i, key in enumerate(variants)}
     processes = {}
     try:
-        for key, table in tables.items():
+        for key, table in variants.items():
             args = ['-r', f'__ns:={namespaces[key]}']
             for name, value in table['overrides'].items():
                 args += ['-p', f'{name}:={value}']
             processes[key] = NodeProcess(table['executable'], *args, cwd=tmp_path)
-        for key, table in tables.items():
-            node = f'{namespaces[key]}/{table["executable"]}'
-            listed = module_probe.call(ListParameters, f'{node}/list_parameters',
-                                       ListParameters.Request(), timeout=60.0)
-            names = [n for n in listed.result.names
-                     if n not in ('use_sim_time', 'start_type_description_service')]
-            rows = table['parameters']
-            assert names == [p['name'] for p in rows], (key, names)
-            described = module_probe.call(DescribeParameters, f'{node}/describe_parameters',
-                                          DescribeParameters.Request(names=names)).descriptors
-            values = module_probe.call(GetParameters, f'{node}/get_parameters',
-                                       GetParameters.Request(names=names)).values
-            for row, descriptor, value in zip(rows, described, values):
-                ranges = descriptor.floating_point_range or descriptor.integer_range
-                seen = {'type': TYPE_NAMES[descriptor.type],
-                        'description': descriptor.description,
-                        'read_only': descriptor.read_only,
-                        'low': ranges[0].from_value if ranges else None,
-                        'high': ranges[0].to_value if ranges else None,
-                        'constraints': descriptor.additional_constraints}
-                assert {k: row[k] for k in seen} == seen, (key, row['name'])
-                assert _same(row['default'], _value(value)), (key, row['name'], row['default'])
+        assert_declare(module_probe, {f'{namespaces[key]}/{table["executable"]}':
+                                      table['parameters'] for key, table in variants.items()})
     finally:
-        codes = {key: p.stop() for key, p in processes.items()}
+        codes = dict(zip(processes, stop_all(processes.values())))
     assert not any(codes.values()), {k: processes[k].output()[-1500:] for k, c in codes.items()
                                      if c}
 

@@ -23,7 +23,7 @@ from std_srvs.srv import Trigger
 from nh_sim.control.tracking import drive_to_goal
 from nh_sim.models import HeisenbergSystem
 from nh_sim.simulation import Simulation
-from rosutil import diagnostics_of, goal_msg, stamp_seconds, started
+from rosutil import diagnostics_of, goal_msg, stamp_seconds, started, stop_all
 
 MODEL = HeisenbergSystem()
 GOALS = [(0.0, 0.0, 0.5), (0.0, 0.0, -0.3), (1.0, 0.5, 0.6), (-0.5, 0.8, -0.3)]
@@ -192,7 +192,7 @@ def test_over_topics_in_lockstep_the_planner_steers_heisenberg_sim(probe):
         # the last zero effort releases one more period: its odometry ends the run
         probe.wait_for(lambda: stamp_seconds(odom[-1]) >= times[-1] - 1e-9, 10.0, 'the end')
     finally:
-        codes = [p.stop() for p in processes]
+        codes = stop_all(processes)
     assert codes == [0, 0], [p.output()[-2000:] for p in processes]
     assert status['state'] == 'arrived' and status['plant'] == 'heisenberg', status
     final = odom[-1].pose.pose.position

@@ -23,7 +23,7 @@ from std_srvs.srv import Empty
 from lagrange_dalembert import LagrangeDalembert
 from nh_sim.models import KnifeEdge, VakonomicKnifeEdge
 from nh_sim.simulation import Simulation
-from rosutil import run_to_exit, stamp_seconds, started
+from rosutil import run_to_exit, stamp_seconds, started, stop_all
 
 OMEGA = 2.0
 VAKONOMIC_INERTIA = 0.1  # J (kg m^2): m/J = 10 keeps φ' moderate over a few seconds
@@ -210,7 +210,7 @@ def knife_sims():
                       initial_state=[0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0]),
     }
     yield processes
-    codes = {name: p.stop() for name, p in processes.items()}
+    codes = dict(zip(processes, stop_all(processes.values())))
     assert all(code == 0 for code in codes.values()), codes
 
 

@@ -22,7 +22,7 @@ from std_srvs.srv import Empty
 
 from nh_sim.control.steering import unicycle_flow
 from nh_sim.nodes import msgs
-from rosutil import NodeProcess, goal_msg, started, stamp_seconds
+from rosutil import NodeProcess, goal_msg, stamp_seconds, started, stop_all
 
 NS = '/test_planner'
 TOLERANCE = (0.005, 0.01)
@@ -37,12 +37,13 @@ def loop():
     sim = started('disk_sim', NS)
     planner = started('planner', NS)
     yield sim, planner
-    stop_all(sim, planner)
+    stop_clean(sim, planner)
 
 
-def stop_all(*processes):
+def stop_clean(*processes):
     """Stop every started process, then check they exited cleanly."""
-    codes = {p: p.stop() for p in processes if p is not None}
+    running = [p for p in processes if p is not None]
+    codes = dict(zip(running, stop_all(running)))
     failures = [p.output() for p, code in codes.items() if code]
     assert not failures, '\n'.join(out[out.find('Traceback'):][-3000:] for out in failures)
 
@@ -190,7 +191,7 @@ def test_no_flags_goal_reached_answering_each_odometry_once(loop, probe):
           f"{status['corrections']}")
 
 
-@pytest.mark.parametrize('real_time_factor, horizon', [(5.0, 5.0), (0.2, 2.0)])
+@pytest.mark.parametrize('real_time_factor, horizon', [(5.0, 5.0), (0.5, 2.0)])
 def test_goal_reached_at_real_time_factor(loop, probe, real_time_factor, horizon):
     topics = Topics(probe, NS, loop[1])
     topics.wait_ready()
@@ -344,7 +345,7 @@ def test_shipped_configs_planner_first_goal_before_the_simulator(probe):
         print(f'config files, planner first: error {error[0]:.3e} m {error[1]:.3e} rad, '
               f"corrections {status['corrections']}")
     finally:
-        stop_all(planner, sim)
+        stop_clean(planner, sim)
 
 
 @pytest.mark.parametrize('simulator', [{'use_sim_time': True}, {'publish_clock': True}],
@@ -367,7 +368,7 @@ def test_planner_on_sim_time_started_first(probe, simulator):
         print(f'planner use_sim_time, simulator {simulator}: error {error[0]:.3e} m '
               f"{error[1]:.3e} rad, corrections {status['corrections']}")
     finally:
-        stop_all(planner, sim)
+        stop_clean(planner, sim)
 
 
 def lockstep_run(probe, ns, goal, period=0.02, timeout=60.0):
@@ -425,4 +426,4 @@ def test_lockstep_one_answer_per_stamp_and_two_runs_bitwise_identical(probe):
         assert math.hypot(pose[0] - goal[0], pose[1] - goal[1]) < 1e-5
         assert abs(pose[2] - goal[2]) < 1e-9
     finally:
-        stop_all(planner)
+        stop_clean(planner)

@@ -15,7 +15,8 @@ from rcl_interfaces.srv import GetParameters
 from scipy.spatial.transform import Rotation
 
 from nh_sim.models import GeneralisedRigidBody
-from rosutil import REPO, NodeProcess, diagnostics_of, run_to_exit, stamp_seconds, started
+from rosutil import (REPO, NodeProcess, diagnostics_of, run_to_exit, stamp_seconds, started,
+                     stop_all)
 
 SATELLITE, FOUR = '/test_rb_satellite', '/test_rb_four'
 LAMBDA = np.array([1.0, 2.0, 3.0])  # config/rigid_body_sim.yaml
@@ -46,7 +47,7 @@ def sims():
         'four': started('rigid_body_sim', FOUR, dimension=4, initial_state=four_state()),
     }
     yield processes
-    codes = {name: p.stop() for name, p in processes.items()}
+    codes = dict(zip(processes, stop_all(processes.values())))
     assert all(code == 0 for code in codes.values()), codes
 
 

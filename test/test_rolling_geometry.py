@@ -20,7 +20,7 @@ from sensor_msgs.msg import JointState
 from visualization_msgs.msg import MarkerArray
 
 from nh_sim.models import FallingDisk, UnicycleRotor
-from rosutil import stamp_seconds, started
+from rosutil import stamp_seconds, started, stop_all
 
 NS = '/test_rolling_geometry'
 DISK, UNICYCLE = FallingDisk(), UnicycleRotor()
@@ -39,7 +39,7 @@ def rolling_sims():
                             **common),
     }
     yield processes
-    codes = {name: p.stop() for name, p in processes.items()}
+    codes = dict(zip(processes, stop_all(processes.values())))
     assert all(code == 0 for code in codes.values()), codes
 
 

@@ -12,7 +12,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.models import TodaLattice
-from rosutil import REPO, NodeProcess, run_to_exit, stamp_seconds, started
+from rosutil import REPO, NodeProcess, run_to_exit, stamp_seconds, started, stop_all
 
 FOUR, SIX = '', '/test_toda_six'  # the config's key toda_sim is the root node /toda_sim
 LOCKSTEP = '/test_toda_lockstep'
@@ -35,7 +35,7 @@ def sims():
         'lockstep': started('toda_sim', LOCKSTEP, lockstep=True, particles=3),
     }
     yield processes
-    codes = {name: p.stop() for name, p in processes.items()}
+    codes = dict(zip(processes, stop_all(processes.values())))
     assert all(code == 0 for code in codes.values()), codes
 
 

@@ -13,7 +13,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control.tracking import PLANTS, computed_torque, drive_to_goal, measured
-from rosutil import diagnostics_of, goal_msg, stamp_seconds, started
+from rosutil import diagnostics_of, goal_msg, stamp_seconds, started, stop_all
 
 GOAL = (1.0, 0.5, 0.6)
 TOLERANCE = (0.01, 0.02)  # m, rad: the issue's; the planner's default tolerance is tighter
@@ -117,8 +117,11 @@ def test_over_topics_in_lockstep_the_plant_reaches_the_goal_as_without_ros(probe
         final_stamp = LOOPS[plant][1][-1]  # lockstep: the sampled loop's last stamp
         probe.wait_for(lambda: stamp_seconds(odom[-1]) >= final_stamp - 1e-9, 30.0,
                        'the last odometry', progress=lambda: len(odom))
+        # the zero answers the last odometry: it may still be on its way
+        probe.wait_for(lambda: list(efforts[-1].data) == [0.0, 0.0], 30.0,
+                       'the zero after the arrival')
     finally:
-        codes = [p.stop() for p in processes]
+        codes = stop_all(processes)
     assert codes == [0, 0], [p.output()[-2000:] for p in processes]
     assert status['state'] == 'arrived' and status['actuation'] == 'effort', status
     final = odom[-1]
@@ -127,7 +130,7 @@ def test_over_topics_in_lockstep_the_plant_reaches_the_goal_as_without_ros(probe
     assert math.hypot(p.x - GOAL[0], p.y - GOAL[1]) < TOLERANCE[0]
     assert abs(math.remainder(heading - GOAL[2], 2 * math.pi)) < TOLERANCE[1]
     assert max(abs(twist.linear.x), abs(twist.angular.z)) < 1e-9
-    assert list(efforts[-1].data) == [0.0, 0.0]
+    assert np.any(np.array(efforts[-2].data) != 0.0)  # one zero, after the last effort
     # lockstep is the sampled loop without ROS: the same run, the same final stamp
     tracking, times, states, _ = LOOPS[plant]
     pose, _ = measured(PLANTS[plant](), states[-1])

@@ -14,7 +14,7 @@ from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty
 
 from nh_sim.models import ChaplyginSleigh, RollerRacer, UnicycleRotor
-from rosutil import diagnostics_of, stamp_seconds, started
+from rosutil import diagnostics_of, stamp_seconds, started, stop_all
 
 SLEIGH_NS, SHAPE_NS, RACER_NS, UNI_NS = ('/test_sleigh', '/test_racer_shape',
                                          '/test_racer_dynamic', '/test_unicycle')
@@ -31,7 +31,7 @@ def sims():
         'unicycle': started('unicycle_rotor_sim', UNI_NS, initial_state=UNI_X0),
     }
     yield processes
-    codes = {name: p.stop() for name, p in processes.items()}
+    codes = dict(zip(processes, stop_all(processes.values())))
     assert all(code == 0 for code in codes.values()), codes
 
 

@@ -26,7 +26,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
@@ -102,8 +101,7 @@ class GaitPlannerNode(GuardedNode):
                                      lambda msg, topic=topic: self._on_measurement(topic, msg),
                                      NEWEST)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, QOS)
-        self.create_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics,
-                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
 
     # --- parameters ---------------------------------------------------------------
 

@@ -20,6 +20,7 @@ import weakref
 from collections import Counter
 
 from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
 
@@ -46,6 +47,12 @@ class GuardedNode(Node):
     def destroy_node(self) -> None:
         _LIVE.discard(self)
         super().destroy_node()
+
+    def create_steady_timer(self, period: float, callback):
+        """A timer on the steady clock: it fires whatever the node's clock says (with
+        ``use_sim_time`` and no ``/clock`` yet, a timer on the node's clock never fires)."""
+        return self.create_timer(period, callback,
+                                 clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _guard(self, what: str, callback, on_error=lambda error, *args: None):
         @functools.wraps(callback)

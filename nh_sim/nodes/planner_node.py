@@ -26,7 +26,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.clock import Clock, ClockType
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
@@ -173,8 +172,7 @@ class PlannerNode(GuardedNode):
         self.create_subscription(Odometry, 'odom', self._on_odom, NEWEST)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, QOS)
         # diagnostics on wall time: they must flow whatever the clock (use_sim_time, no /clock)
-        self.create_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics,
-                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
 
     def _settings(self) -> steering.Settings:
         values = {name: self._p[name] for name in SETTINGS}

@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import time
 
-from rclpy.clock import Clock, ClockType
 from rclpy.parameter import parameter_value_to_python
 from rclpy.parameter_client import AsyncParameterClient
 
@@ -140,8 +139,8 @@ class PlantParameters:
             self._stamps = (first, stamp)
         if self._silent_since is None:
             self._silent_since = time.monotonic()
-            self._give_up_timer = self._node.create_timer(
-                ANSWER_TIMEOUT, self._on_silence, clock=Clock(clock_type=ClockType.STEADY_TIME))
+            self._give_up_timer = self._node.create_steady_timer(ANSWER_TIMEOUT,
+                                                                 self._on_silence)
         self._request()
 
     def _on_silence(self) -> None:

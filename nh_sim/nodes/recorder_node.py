@@ -87,10 +87,10 @@ class RecorderNode(GuardedNode):
         self._started = time.monotonic()
         self._warned_missing = False
         self._recorded = {}
-        self._discovery_timer = self.create_timer(DISCOVERY_PERIOD, self._discover)
+        self._discovery_timer = self.create_steady_timer(DISCOVERY_PERIOD, self._discover)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       DIAGNOSTICS_QOS)
-        self.create_timer(1.0, self._publish_diagnostics)
+        self.create_steady_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(f'recording {names} to {output}')
         self._discover()
 

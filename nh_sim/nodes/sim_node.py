@@ -30,7 +30,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.clock import Clock as RosClock, ClockType
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -291,7 +290,6 @@ class SimNode(GuardedNode):
         self._steps_per_publish = max(1, round(1.0 / (values['publish_rate'] * self._dt)))
         self.odom_frame_id = values['odom_frame_id']
         self._child_frame_id = values['base_frame_id']
-        self._steady = RosClock(clock_type=ClockType.STEADY_TIME)
         self._sim = None
         self._pacer = Pacer(self._dt, self._steps_per_publish, values['real_time_factor'],
                             time.monotonic(), lockstep=values['lockstep'],
@@ -320,10 +318,10 @@ class SimNode(GuardedNode):
                                    for name in self._runtime_names()}))
         self._restart_tick()
         publish_period = self._steps_per_publish * self._dt
-        self.create_timer(min(max(publish_period, HOLD_PERIOD_BOUNDS[0]), HOLD_PERIOD_BOUNDS[1]),
-                          self._on_hold, clock=self._steady)
+        self.create_steady_timer(
+            min(max(publish_period, HOLD_PERIOD_BOUNDS[0]), HOLD_PERIOD_BOUNDS[1]), self._on_hold)
         self._diagnostics_window = (time.monotonic(), 0.0)
-        self.create_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics, clock=self._steady)
+        self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
         self._publish()
         self.get_logger().info(
             f'{model_class.__name__} in {self._mode} mode, {values["integrator"]} '
@@ -420,8 +418,8 @@ class SimNode(GuardedNode):
             self.destroy_timer(self._tick)
         rate = self._pacer.real_time_factor
         publish_period = self._steps_per_publish * self._dt
-        self._tick = self.create_timer(publish_period / rate if rate else 0.0, self._on_tick,
-                                       clock=self._steady)
+        self._tick = self.create_steady_timer(publish_period / rate if rate else 0.0,
+                                              self._on_tick)
 
     def _configure_noise(self) -> None:
         for vehicle in getattr(self, '_vehicles', ()):

@@ -33,7 +33,6 @@ import re
 import time
 
 import numpy as np
-import rclpy.clock
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
@@ -164,8 +163,7 @@ class StabiliserNode(GuardedNode):
             self.create_subscription(Odometry, 'odom',
                                      lambda msg: self._on_measurement('odom', msg), NEWEST)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
-        self.create_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics,
-                          clock=rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME))
+        self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
         self.get_logger().info(f'{system}: law {self._values["law"]}, answering every new '
                                f'stamp of {" + ".join(self._topics)}')
 
