@@ -441,8 +441,10 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
     100 Hz loop on a machine loaded by other work sees measurement delays of tens of
     milliseconds, and the sampled loop then loses the pendulum: seen at load 5-7 on
     2 cores). The loop is closed at 2 % of real time; once the stabiliser acts and the
-    probe hears the simulators they are reset to phi0 = 0.5 and set to run as fast as the
-    loop closes (real_time_factor 0), and the motion is judged from the reset on."""
+    probe hears the simulators they are reset to phi0 = 0.5 and set to 5x real time, and
+    the motion is judged from the reset on (at real_time_factor 0 the four processes and
+    the probe's backlog took the CPU: in one busy run every later test of the module went
+    unanswered)."""
     full, off = '/test_cart_full', '/test_cart_off'
     measured = {ns: recorded(probe, JointState, f'{ns}/joint_states') for ns in (full, off)}
     efforts = probe.listen(Float64MultiArray, f'{full}/effort_cmd')
@@ -462,7 +464,7 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
         since[ns] = len(measured[ns])
         probe.call(Empty, f'{ns}/cart_pendulum_sim/reset', Empty.Request())
         assert probe.set_parameters(f'{ns}/cart_pendulum_sim',
-                                    real_time_factor=0.0)[0].successful
+                                    real_time_factor=5.0)[0].successful
     runs = {}
     for ns in (full, off):
         probe.wait_for(lambda: any(list(j.position) == [0.0, 0.5]
@@ -515,15 +517,15 @@ def middle_axis_deviation(odom):
 
 def test_satellite_middle_axis_spin_held_by_the_damped_rotor_law_and_lost_without(processes,
                                                                                    probe):
-    """The simulators in lock-step as fast as the loop closes (free-running, a machine
-    loaded by other work delayed the measurements enough to reach 7 degrees). Once both
+    """The simulators in lock-step at up to 4 x real time (free-running, a machine loaded
+    by other work delayed the measurements enough to reach 7 degrees). Once both
     stabilisers answer, the simulators are reset and 30 s of simulation time from the
     reset message on are judged."""
     laws = {'/test_satellite_full': 'full', '/test_satellite_off': 'off'}
     initial = [1.0, 0.0, 0.0, 0.0, 0.01, 1.0, 0.01, 0.0, 0.0]
     odom = {ns: recorded(probe, Odometry, f'{ns}/odom') for ns in laws}
     for ns, law in laws.items():
-        processes.extend(start_pair(ns, law, dict(real_time_factor=0.0, lockstep=True,
+        processes.extend(start_pair(ns, law, dict(real_time_factor=4.0, lockstep=True,
                                                   publish_clock=law == 'full',
                                                   initial_state=initial),
                                     dict(system='satellite'), sim='satellite_sim'))
