@@ -86,7 +86,7 @@ def run_node(executable: str, make_node, args=None) -> int:
         while not stop.requested and executor.context.ok():
             executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
-        # bounded: a teardown stuck in the middleware (seen once: 30 s in rcl's node
+        # bounded: a teardown stuck in the middleware (seen twice: 30 s in rcl's node
         # destruction, 17 nodes stopped at once on a loaded machine) ends the process
         # after SHUTDOWN_LIMIT s with every thread's stack on stderr and exit code 1
         faulthandler.dump_traceback_later(SHUTDOWN_LIMIT, exit=True)

@@ -290,9 +290,9 @@ class NodeProcess:
 
 def stop_all(processes) -> list[int]:
     """Stop ``processes`` (NodeProcess) one after the other (:meth:`NodeProcess.stop`);
-    their exit codes, in order. Not all at once: with 17 nodes sent SIGINT together on a
-    loaded machine, one hung 30 s in rcl's node destruction (1 time in about 60 such
-    stops)."""
+    their exit codes, in order. Not all at once: with 17 or 18 nodes sent SIGINT together
+    on a loaded machine, one hung 30 s in rcl's node destruction (twice in about 440 such
+    stops: once in a suite run, once in a loop)."""
     return [process.stop() for process in processes]
 
 

@@ -87,7 +87,10 @@ def test_cart_pendulum_set_on_the_simulator_only_is_caught_and_followed(module_p
     name = f'{ns}/stabiliser'
     module_probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= 8.0, 60.0,
                           '8 s of simulation')
-    first = report(module_probe, diagnostics, name)
+    # a report of the run (at real_time_factor 0, 8 s of simulation can pass between two
+    # reports, and the newest may still be from before the plant's parameters came)
+    first = report(module_probe, diagnostics, name, lambda r: r['acting'] == 'True',
+                   what='acting')
     assert first['plant_source'] == f'from {ns}/cart_pendulum_sim', first
     assert first['plant_parameters'] == 'cart_mass=2 pendulum_mass=0.1 length=0.8 gravity=9.81'
     # no command until the simulator's parameters arrive (the simulator in lock-step waits):
