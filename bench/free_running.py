@@ -11,6 +11,7 @@ peak, late answers, keeping_up), and the largest gap between the odometry stamps
 received (a stall of the machine seen from outside), with the load average.
 
     ./dev bench free_running [--rtf 4] [--cases gait cart unicycle planner] [--runs 1]
+                             [--plan-horizon S]
 """
 
 from __future__ import annotations
@@ -33,6 +34,9 @@ from sensor_msgs.msg import JointState  # noqa: E402
 
 from nh_sim.models import UnicycleRotor  # noqa: E402
 from rosutil import NodeProcess, Probe, diagnostics_of, goal_msg, stamp_seconds  # noqa: E402
+
+
+PLANS = []  # the stabiliser's plan_horizon, when given
 
 
 def _gaps(messages) -> float:
@@ -76,7 +80,8 @@ def gait(probe, ns, rtf):
 def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf):
     joints = probe.listen(JointState, f'{ns}/joint_states')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
-    procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', '--params-file', config),
+    procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', '--params-file', config,
+                         *PLANS),
              NodeProcess(*sim_args, '-r', f'__ns:={ns}', '-p', 'lockstep:=false',
                          '-p', f'real_time_factor:={rtf}', '-p', 'paused:=true')]
     try:  # started paused, run once the stabiliser has the plant: the loop, not the start-up
@@ -138,7 +143,11 @@ def main() -> None:
     parser.add_argument('--rtf', type=float, default=4.0)
     parser.add_argument('--runs', type=int, default=1)
     parser.add_argument('--cases', nargs='+', default=['gait', 'cart', 'unicycle', 'planner'])
+    parser.add_argument('--plan-horizon', type=float, default=None,
+                        help="the stabiliser's plan_horizon (default: its shipped one)")
     args = parser.parse_args()
+    if args.plan_horizon is not None:
+        PLANS.extend(['-p', f'plan_horizon:={args.plan_horizon}'])
     rclpy.init()
     probe = Probe(rclpy.get_default_context())
     cases = {'gait': gait, 'cart': cart, 'unicycle': unicycle, 'planner': planner}

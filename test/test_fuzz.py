@@ -1,7 +1,8 @@
 """Fuzz over topics (issue 9, item 5): hostile but well-typed input, then the oracle.
 
-For every simulator, hypothesis generates bounded streams of commands on both
-command topics (huge, subnormal, NaN and infinite values, wrong lengths),
+For every simulator, hypothesis generates bounded streams of commands on the three
+command topics (huge, subnormal, NaN and infinite values, wrong lengths; effort plans
+with wrong joints, negative and overflowing times),
 parameter sets of every ROS type (known and unknown names), ``~/reset`` and
 ``~/step`` calls. Afterwards the node must be alive, answer ``~/reset``, and
 reproduce its free motion: paused, reset to a known state and stepped by
@@ -16,6 +17,7 @@ import string
 
 import numpy as np
 import pytest
+from builtin_interfaces.msg import Duration
 from geometry_msgs.msg import Twist
 from hypothesis import HealthCheck, Phase, given, settings, strategies as st
 from nav_msgs.msg import Odometry
@@ -24,6 +26,7 @@ from rcl_interfaces.srv import GetParameters
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty, Trigger
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from nh_sim.main import SIMULATORS
 from nh_sim.nodes.sim_node import common_specs
@@ -80,11 +83,29 @@ def well_typed_value(spec):
     return parameter_values
 
 
-def actions(specs, inputs):
+def plan_of(names, stamp, points):
+    """A ``trajectory_msgs/JointTrajectory`` as an effort plan (no checks of its own)."""
+    msg = JointTrajectory(joint_names=names)
+    msg.header.stamp.sec, msg.header.stamp.nanosec = stamp
+    for effort, (sec, nanosec) in points:
+        msg.points.append(JointTrajectoryPoint(
+            effort=effort, time_from_start=Duration(sec=sec, nanosec=nanosec)))
+    return msg
+
+
+def actions(specs, input_names):
     """Streams of commands (often of the right length, with only the fields a vehicle
-    realises), parameter sets (often of the right type) and service calls."""
+    realises; effort plans often with the right joints, in increasing time), parameter
+    sets (often of the right type) and service calls."""
+    inputs = len(input_names)
     efforts = st.one_of(st.lists(hostile_floats, min_size=inputs, max_size=inputs),
                         st.lists(hostile_floats, max_size=12))
+    seconds = st.one_of(st.integers(0, 3), st.integers(-2**31, 2**31 - 1))
+    nanoseconds = st.one_of(st.integers(0, 999_999_999), st.integers(0, 2**32 - 1))
+    stamps = st.tuples(seconds, nanoseconds)
+    names = st.one_of(st.just(list(input_names)), st.permutations(list(input_names)),
+                      st.lists(texts, max_size=3))
+    plans = st.tuples(names, stamps, st.lists(st.tuples(efforts, stamps), max_size=6))
     realisable = st.tuples(hostile_floats, hostile_floats).map(
         lambda vw: [vw[0], 0.0, 0.0, 0.0, 0.0, vw[1]])
     twists = st.one_of(realisable, st.lists(hostile_floats, min_size=6, max_size=6))
@@ -94,6 +115,7 @@ def actions(specs, inputs):
     unknown = st.tuples(st.just('parameter'), st.just('no_such_parameter'), parameter_values)
     return st.lists(st.one_of(
         st.tuples(st.just('effort_cmd'), efforts), st.tuples(st.just('cmd_vel'), twists),
+        st.tuples(st.just('effort_plan'), plans),
         by_spec, unknown, st.tuples(st.just('reset')), st.tuples(st.just('step'))),
         min_size=1, max_size=10)
 
@@ -117,6 +139,8 @@ def attack(probe, executable, stream, publishers):
             publishers['effort_cmd'].publish(Float64MultiArray(data=action[1]))
         elif kind == 'cmd_vel':
             publishers['cmd_vel'].publish(twist_of(action[1]))
+        elif kind == 'effort_plan':
+            publishers['effort_plan'].publish(plan_of(*action[1]))
         elif kind == 'parameter':
             try:
                 parameter = Parameter(action[1], value=action[2])
@@ -204,7 +228,8 @@ def test_simulator_survives_hostile_input_and_keeps_its_oracle(executable, modul
         publishers = {topic: probe.node.create_publisher(msg_type, f'{NS}/{executable}/{topic}',
                                                          10)
                       for topic, msg_type in (('effort_cmd', Float64MultiArray),
-                                              ('cmd_vel', Twist))}
+                                              ('cmd_vel', Twist),
+                                              ('effort_plan', JointTrajectory))}
         probe.wait_for(lambda: probe.node.count_subscribers(
             f'{NS}/{executable}/effort_cmd') + probe.node.count_subscribers(
             f'{NS}/{executable}/cmd_vel') > 0, 15.0, f'{executable} started')
@@ -214,7 +239,7 @@ def test_simulator_survives_hostile_input_and_keeps_its_oracle(executable, modul
                   suppress_health_check=list(HealthCheck),
                   phases=[Phase.explicit, Phase.generate])  # no shrinking: a dead node
         # makes every further example wait for its services
-        @given(actions(common_specs(model_class), len(model_class.input_names)))
+        @given(actions(common_specs(model_class), model_class.input_names))
         def survives(stream):
             attack(probe, executable, stream, publishers)
             # the node still serves, after all the stream provoked (its answer comes from

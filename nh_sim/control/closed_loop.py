@@ -1,5 +1,5 @@
 """Sampled-data closed loops without ROS: a law (or a steering) acting every ``period`` on a
-Simulation.
+Simulation; a controller's own answers predicted over its model (effort plans).
 
 What the stabiliser node does over topics, minus the transport: the effort is
 computed from the state at the sampling instant by :func:`feedback` (the node's
@@ -7,6 +7,8 @@ own function), saturated, and held. Used by the gallery and the benchmarks.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -38,6 +40,61 @@ def feedback(law, state, max_effort: float) -> tuple[float | np.ndarray, str | N
     if isinstance(effort, float):
         return saturate(effort, max_effort), None
     return np.clip(effort, -max_effort, max_effort), None
+
+
+def held_feedback(law, hold, stamp_ns: int, state, hold_ns: int, max_effort: float):
+    """:func:`feedback` behind a zero-order hold in stamp time: (effort, reason, hold).
+
+    ``hold`` is (stamp of the last evaluation, its effort) or None; the law is evaluated
+    when ``stamp_ns`` is at least ``hold_ns`` (less 1 ns: stamps are rounded) after it,
+    otherwise the held effort is the answer. A refusal drops the hold."""
+    if hold is not None and stamp_ns - hold[0] < hold_ns - 1:
+        return hold[1], None, hold
+    effort, reason = feedback(law, state, max_effort)
+    return effort, reason, ((stamp_ns, effort) if reason is None else None)
+
+
+def predict_answers(model, answer, state, points: int, period: float,
+                    max_dt: float = 1e-3) -> np.ndarray:
+    """The efforts a controller will answer at the next ``points`` instants k·``period``
+    (k = 0, 1, …) of ``model`` in dynamic mode from ``state`` at instant 0, each held
+    until the next: ``answer(k, state)`` is the effort at instant k (a scalar goes to every
+    input). One row per instant: an effort plan (:mod:`nh_sim.effort_plan`). RK4 in steps
+    of at most ``max_dt`` that land on every instant."""
+    steps = max(1, math.ceil(period / max_dt - 1e-9))
+    sim = Simulation(model, 'dynamic', period / steps, state)
+    efforts = np.zeros((points, len(model.input_names)))
+    for k in range(points):
+        if k:
+            for _ in range(steps):
+                sim.step()
+        efforts[k] = answer(k, sim.state)
+        sim.command = efforts[k]
+    return efforts
+
+
+def predict_plan(model, answer, state, start_ns: int, period_ns: int, points: int,
+                 sent=None, in_flight: int = 0) -> np.ndarray:
+    """An effort plan (:mod:`nh_sim.effort_plan`) answering the measurement ``state`` of
+    stamp ``start_ns``: the efforts at the ``points`` instants start + k·period
+    (:func:`predict_answers`; ``answer(stamp_ns, state)`` is the controller's answer).
+
+    A plan comes into force late, by about the controller's lateness; until then the
+    plant follows the plan ``sent`` before ((start in ns, rows), or None). So the first
+    ``in_flight`` instants that plan covers keep its rows, and the prediction runs over
+    what the plant will get: with the model of the plant exact, the plant gets the efforts
+    of a controller in time (a Smith predictor for a delay up to ``in_flight`` periods)."""
+    kept = []
+    if sent is not None:
+        for k in range(min(points, in_flight)):
+            index, rest = divmod(start_ns + k * period_ns - sent[0], period_ns)
+            if rest or not 0 <= index < len(sent[1]):
+                break
+            kept.append(sent[1][index])
+
+    def planned(k, x):
+        return kept[k] if k < len(kept) else answer(start_ns + k * period_ns, x)
+    return predict_answers(model, planned, state, points, period_ns * 1e-9)
 
 
 def run_sampled(model, answer, duration: float, x0=None, dt: float = 1e-3,

@@ -11,13 +11,15 @@ import struct
 from typing import Sequence
 
 import numpy as np
-from builtin_interfaces.msg import Time
+from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
+from nh_sim.effort_plan import EffortPlan
 from nh_sim.models.base import Outputs
 
 TWIST_FIELDS = ('linear.x', 'linear.y', 'linear.z', 'angular.x', 'angular.y', 'angular.z')
@@ -65,6 +67,54 @@ def efforts_to_input(data: Sequence[float], joints: Sequence[str]):
         return None, 'non-finite effort_cmd value(s)'
     return efforts, None
 
+
+
+MAX_PLAN_POINTS = 10_000  # an effort plan longer than this is refused
+
+
+def plan_to_input(msg, joints: Sequence[str]):
+    """The :class:`~nh_sim.effort_plan.EffortPlan` of a ``trajectory_msgs/JointTrajectory``
+    on ``effort_plan``: ``joint_names`` the actuated ``joints`` in any order, every point
+    with one finite effort per joint (its positions, velocities and accelerations are not
+    used and must be empty), ``time_from_start`` non-negative and strictly increasing,
+    the header stamp non-negative."""
+    names = list(msg.joint_names)
+    if sorted(names) != sorted(joints):
+        return None, f'effort_plan joint_names must be {list(joints)} (any order), got {names}'
+    if not 0 < len(msg.points) <= MAX_PLAN_POINTS:
+        return None, f'effort_plan needs 1 to {MAX_PLAN_POINTS} points, got {len(msg.points)}'
+    start = stamp_ns(msg)
+    if start < 0:
+        return None, 'effort_plan header stamp is negative'
+    order = [names.index(name) for name in joints]
+    offsets, efforts = [], []
+    for k, point in enumerate(msg.points):
+        if len(point.positions) or len(point.velocities) or len(point.accelerations):
+            return None, f'effort_plan point {k} has positions, velocities or accelerations'
+        if len(point.effort) != len(names):
+            return None, (f'effort_plan point {k} needs {len(names)} effort(s), '
+                          f'got {len(point.effort)}')
+        offset = point.time_from_start.sec * 1_000_000_000 + point.time_from_start.nanosec
+        if offset < 0 or (offsets and offset <= offsets[-1]):
+            return None, (f'effort_plan point {k}: time_from_start must be non-negative and '
+                          f'increasing')
+        offsets.append(offset)
+        efforts.append([point.effort[i] for i in order])
+    efforts = np.array(efforts, dtype=float)
+    if not np.all(np.isfinite(efforts)):
+        return None, 'non-finite effort_plan value(s)'
+    return EffortPlan(start, tuple(offsets), efforts), None
+
+
+def plan_msg(joints: Sequence[str], start_ns: int, offsets_ns, efforts) -> JointTrajectory:
+    """The ``trajectory_msgs/JointTrajectory`` of a plan (:func:`plan_to_input`'s inverse)."""
+    msg = JointTrajectory(joint_names=list(joints))
+    msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(start_ns, 1_000_000_000)
+    for offset, effort in zip(offsets_ns, efforts):
+        sec, nanosec = divmod(int(offset), 1_000_000_000)
+        msg.points.append(JointTrajectoryPoint(
+            effort=[float(u) for u in effort], time_from_start=Duration(sec=sec, nanosec=nanosec)))
+    return msg
 
 class Serialised:
     """A message serialised once (CDR) whose header stamp and float64 fields are then

@@ -37,6 +37,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty, Trigger
+from trajectory_msgs.msg import JointTrajectory
 from visualization_msgs.msg import MarkerArray
 
 from nh_sim.integrators import tolerance_problem
@@ -143,6 +144,10 @@ class VehicleTopics:
         self.timed_out = True
         self.rejected = Counter()
         self.accepted = 0
+        self.accepted_plans = 0
+        self._plan = None        # the effort plan followed (nh_sim.effort_plan), if any
+        self._plan_index = 0     # its point in force
+        self._plan_start = -1    # the newest plan's stamp (ns): an older one is refused
         self._odom_key, self._odom, self._joints = None, None, None
         self._noisy_key, self._noisy = None, None
         self.noise = OdometryNoise(stream=index)
@@ -164,9 +169,12 @@ class VehicleTopics:
                                                 **events)
                           if model_class.joint_names else None)
         self._subscription = None
+        self._plan_subscription = None
         if mode == 'dynamic':
             self._subscription = node.create_subscription(
                 Float64MultiArray, prefix + 'effort_cmd', self._on_effort, QOS, **sub_events)
+            self._plan_subscription = node.create_subscription(
+                JointTrajectory, prefix + 'effort_plan', self._on_plan, QOS, **sub_events)
         elif mode == 'kinematic' and stamped:
             self._subscription = node.create_subscription(
                 TwistStamped, prefix + 'cmd_vel', lambda msg: self._on_twist(msg.twist), QOS,
@@ -175,15 +183,19 @@ class VehicleTopics:
             self._subscription = node.create_subscription(
                 Twist, prefix + 'cmd_vel', self._on_twist, QOS, **sub_events)
 
-    def _accept(self, topic: str, command, reason: str | None) -> None:
+    def _accept(self, topic: str, command, reason: str | None, plan=None) -> None:
+        """Take ``command`` (and follow ``plan``, None: no plan), or count and log why not."""
         if reason is not None:
             self.rejected[topic] += 1
             self._node.get_logger().warning(f'rejected {self.prefix}{topic}: {reason}',
                                             throttle_duration_sec=1.0)
             return
         self.accepted += 1
+        self._plan = plan
         self._set(command)
         self.command_time = self._node.sim_time
+        if plan is not None:  # its age counts from its last point
+            self.command_time = max(self.command_time, plan.end_ns * 1e-9)
         self.timed_out = False
         self._node.command_received(self)
 
@@ -197,26 +209,52 @@ class VehicleTopics:
     def _on_effort(self, msg: Float64MultiArray) -> None:
         self._accept('effort_cmd', *msgs.efforts_to_input(msg.data, self._model_class.input_names))
 
+    def _on_plan(self, msg: JointTrajectory) -> None:
+        plan, reason = msgs.plan_to_input(msg, self._model_class.input_names)
+        if reason is None and plan.start_ns < self._plan_start:
+            reason = (f'its stamp {plan.start_ns * 1e-9:.9f} s is older than the plan\'s '
+                      f'before it ({self._plan_start * 1e-9:.9f} s)')
+        if reason is not None:
+            self._accept('effort_plan', None, reason)
+            return
+        self._plan_start = plan.start_ns
+        self.accepted_plans += 1
+        self._plan_index = plan.index_at(round(self._node.sim_time * 1e9))
+        self._accept('effort_plan', plan.efforts[self._plan_index], None, plan)
+
+    def follow_plan(self, now: float) -> None:
+        """At a publish instant ``now`` (s): the effort of the plan followed, where it
+        changes."""
+        plan = self._plan
+        if plan is not None:
+            index = plan.index_at(round(now * 1e9))
+            if index != self._plan_index:
+                self._plan_index = index
+                self._set(plan.efforts[index])
+
     def take_command(self) -> None:
         """Take the next waiting command, if any, and handle it now (its guarded callback),
         as the executor would: one message a call, in the order they came."""
-        subscription = self._subscription
-        if subscription is None:
-            return
-        with subscription.handle:
-            taken = subscription.handle.take_message(subscription.msg_type, subscription.raw)
-        if taken is not None:
-            subscription.callback(taken[0])
+        for subscription in (self._subscription, self._plan_subscription):
+            if subscription is None:
+                continue
+            with subscription.handle:
+                taken = subscription.handle.take_message(subscription.msg_type,
+                                                         subscription.raw)
+            if taken is not None:
+                subscription.callback(taken[0])
 
     def expire(self, now: float, timeout: float) -> bool:
         """Drop a command older than ``timeout`` (zero command); True when it just did."""
         if timeout > 0 and not self.timed_out and now - self.command_time > timeout:
             self.timed_out = True
+            self._plan = None
             self._set(np.zeros_like(self.command))
             return True
         return False
 
     def clear(self) -> None:
+        self._plan = None
         self._set(np.zeros_like(self.command))
         self.timed_out = True
 
@@ -458,6 +496,8 @@ class SimNode(GuardedNode):
             for _ in range(min(target, (sim.steps // period + 1) * period) - sim.steps):
                 sim.step()
             if sim.steps % period == 0:
+                for vehicle in self._vehicles:
+                    vehicle.follow_plan(self.sim_time)
                 self._check_timeouts()
                 self._answered.clear()
                 self._publish()
@@ -583,7 +623,9 @@ class SimNode(GuardedNode):
             'lockstep': str(self._pacer.lockstep),
             'rejected_cmd_vel': str(sum(v.rejected['cmd_vel'] for v in vehicles)),
             'rejected_effort_cmd': str(sum(v.rejected['effort_cmd'] for v in vehicles)),
+            'rejected_effort_plan': str(sum(v.rejected['effort_plan'] for v in vehicles)),
             'accepted_commands': str(sum(v.accepted for v in vehicles)),
+            'accepted_plans': str(sum(v.accepted_plans for v in vehicles)),
             'dropped_steps': str(self._pacer.dropped_steps),
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),

@@ -38,9 +38,10 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
+from trajectory_msgs.msg import JointTrajectory
 
 from nh_sim.control import energy_shaping as shaping
-from nh_sim.control.closed_loop import feedback
+from nh_sim.control.closed_loop import held_feedback, predict_plan
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
@@ -54,7 +55,6 @@ from nh_sim.nodes.sim_node import QOS
 SYSTEMS = {'cart_pendulum': CartPendulum, 'satellite': SatelliteRotor,
            'unicycle_rotor': UnicycleRotor}
 DIAGNOSTICS_PERIOD = 1.0  # s of steady wall time
-HOLD_TOLERANCE_NS = 1  # stamps are integer nanoseconds, rounded
 LOG_PERIOD = 1.0  # s of wall time between warnings of one kind
 
 SPECS = [
@@ -68,7 +68,13 @@ SPECS = [
          'the held effort is sent', 1.0, 1000.0),
     Spec('max_effort', 50.0, 'saturation of the effort (N or N m)', 0.0, 1e6),
     Spec('max_lateness', 0.02, 'answers later than this on the mean of the last ten (s of '
-         'stamp time beyond the publish period) are reported as not keeping up', 0.0, 60.0),
+         'stamp time beyond the publish period and the plans\' horizon) are reported as not '
+         'keeping up', 0.0, 60.0),
+    Spec('plan_horizon', 0.5, 'once answers have come late (beside a simulator running '
+         'free faster than this node keeps up with), each answer is an effort plan on '
+         'effort_plan, if the plant subscribes it: the answers to the measurements of this '
+         'horizon to come (s of stamp time), predicted over the plant; 0: effort_cmd only',
+         0.0, 10.0),
     Spec('measurement_timeout', 0.5, 'satellite: odom and joint_states further apart than '
          'this (s, stamp time) are not paired; the answer is zero', 0.001, 60.0),
     Spec('kappa', 20.0, 'cart-pendulum kinetic shaping gain (> M/m)', 0.0, 1e6),
@@ -147,6 +153,7 @@ class StabiliserNode(GuardedNode):
         self._lateness = Lateness(values['max_lateness'])
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._latest = {}  # topic -> (stamp in ns, message)
+        self._unicycle_odom = None  # (stamp in ns, message): the newest odom (unicycle)
         self._last_stamp = None  # the stamp answered last (ns)
         self._heard = False  # whether that answer had a subscriber
         self._answers = 0
@@ -155,6 +162,9 @@ class StabiliserNode(GuardedNode):
         self._reported = self._reason  # the kind of reason reported last (None: acting)
         self._logged = {}  # kind -> when it was logged last (steady time)
         self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
+        self._plan_pub = self.create_publisher(JointTrajectory, 'effort_plan', QOS)
+        self._plans = 0
+        self._plan_sent = None  # (stamp in ns, efforts): the plan answered last, if it was one
         # only the newest waits: a stabiliser that falls behind answers the newest measurement
         # (and measures how late it is), not a backlog
         self.create_subscription(JointState, 'joint_states',
@@ -162,6 +172,8 @@ class StabiliserNode(GuardedNode):
         if system == 'satellite':
             self.create_subscription(Odometry, 'odom',
                                      lambda msg: self._on_measurement('odom', msg), NEWEST)
+        elif system == 'unicycle_rotor':  # the heading rate, for plans only (the law needs none)
+            self.create_subscription(Odometry, 'odom', self._on_unicycle_odom, NEWEST)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
         self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
         self.get_logger().info(f'{system}: law {self._values["law"]}, answering every new '
@@ -243,7 +255,7 @@ class StabiliserNode(GuardedNode):
                 f'{stamp * 1e-9:.6f} s: a new run (simulator restarted); the hold is dropped',
                 throttle_duration_sec=1.0)
             self._latest = {k: v for k, v in self._latest.items() if v[0] <= stamp}
-            self._last_stamp, self._hold = None, None
+            self._last_stamp, self._hold, self._plan_sent = None, None, None
             self._lateness.restart()
         self._latest[topic] = (stamp, msg)
         self._lateness.seen(stamp)
@@ -265,7 +277,14 @@ class StabiliserNode(GuardedNode):
             return  # the partner of this stamp is still to come
         state, reason = measured
         if reason is None:
+            hold = self._hold
             effort, reason = self._evaluate(stamp, state)
+            points = self._lateness.plan_points(self._values['plan_horizon']) \
+                if self._plan_pub.get_subscription_count() else 1  # a plant that takes plans
+            start = self._plan_start(stamp, state) if reason is None and points > 1 else None
+            if start is not None:
+                self._answer_plan(stamp, start, hold, points)
+                return
         else:
             effort, self._hold = 0.0, None
         self._answer(stamp, effort, reason)
@@ -316,20 +335,68 @@ class StabiliserNode(GuardedNode):
 
     def _evaluate(self, stamp: int, state) -> tuple[float, str | None]:
         """The zero-order hold in stamp time around :func:`feedback`."""
-        if self._hold is not None and stamp - self._hold[0] < self._period_ns - HOLD_TOLERANCE_NS:
-            return self._hold[1], None
-        effort, reason = feedback(self._law, state, self._values['max_effort'])
-        self._hold = (stamp, effort) if reason is None else None
+        effort, reason, self._hold = held_feedback(self._law, self._hold, stamp, state,
+                                                   self._period_ns, self._values['max_effort'])
         return effort, reason
+
+    def _on_unicycle_odom(self, msg: Odometry) -> None:
+        self._unicycle_odom = (stamp_ns(msg), msg)
+
+    def _plan_start(self, stamp: int, state):
+        """The plant's whole state at ``stamp`` for a prediction, or None. The unicycle's
+        heading rate φ' is not in joint_states: it is read from the odom of the same
+        stamp, whose body rates are (−θ', −φ' sin θ, φ' cos θ) (the tilted frame of
+        :func:`~nh_sim.models.falling_disk.tilted_disk_outputs`); heading and contact
+        point do not enter the equations and stay 0."""
+        if self._model_class is not UnicycleRotor:
+            return state
+        stamped = self._unicycle_odom
+        if stamped is None or stamped[0] != stamp:
+            return None
+        w, theta = stamped[1].twist.twist.angular, state[0]
+        phi_dot = w.z * math.cos(theta) - w.y * math.sin(theta)
+        if not math.isfinite(phi_dot):
+            return None
+        state = state.copy()
+        state[9] = phi_dot
+        return state
+
+    def _answer_plan(self, stamp: int, state, hold, points: int) -> None:
+        """Answer ``stamp`` with the answers to the next ``points`` measurements (one per
+        publish period), predicted over the plant in force from ``state`` with the hold
+        as it was before this stamp; the instants the plan sent before covers within the
+        recent peak lateness keep its efforts (:func:`predict_plan`)."""
+        period_ns = round(self._lateness.period * 1e9)
+        law, max_effort, hold_ns = self._law, self._values['max_effort'], self._period_ns
+
+        def answer(at, x):
+            nonlocal hold
+            effort, _, hold = held_feedback(law, hold, at, x, hold_ns, max_effort)
+            return effort
+        efforts = predict_plan(self._model, answer, state, stamp, period_ns, points,
+                               self._plan_sent, self._lateness.in_flight)
+        self._plan_pub.publish(msgs.plan_msg(self._model_class.input_names, stamp,
+                                             [k * period_ns for k in range(points)], efforts))
+        self._plans += 1
+        self._answered(stamp, efforts[0], None, (points - 1) * period_ns * 1e-9,
+                       self._plan_pub)
+        self._plan_sent = (stamp, efforts)
 
     def _answer(self, stamp: int, effort, reason: str | None) -> None:
         """Publish ``effort`` (a scalar is sent to every input of the plant)."""
         effort = np.zeros(len(self._model_class.input_names)) + effort
         self._pub.publish(Float64MultiArray(data=[float(u) for u in effort]))
+        self._answered(stamp, effort, reason, 0.0, self._pub)
+        self._plan_sent = None
+
+    def _answered(self, stamp: int, effort, reason: str | None, horizon: float,
+                  publisher) -> None:
+        """The bookkeeping of an answer to ``stamp`` (a plan of ``horizon`` s, or 0) sent
+        on ``publisher``."""
         if stamp != self._last_stamp:
             self._answers += 1
-            self._lateness.answered(stamp)
-        self._last_stamp, self._heard = stamp, self._pub.get_subscription_count() > 0
+            self._lateness.answered(stamp, horizon)
+        self._last_stamp, self._heard = stamp, publisher.get_subscription_count() > 0
         self._effort, self._reason = effort, reason
         self._report(reason)
 
@@ -371,6 +438,8 @@ class StabiliserNode(GuardedNode):
             'last_effort': ' '.join(f'{u:.9g}' for u in self._effort),
             'last_stamp': '' if last is None else f'{last * 1e-9:.9f}',
             'answered_stamps': str(self._answers),
+            'answered_with_plans': str(self._plans),
+            'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()
