@@ -36,7 +36,7 @@ from nh_sim.models import UnicycleRotor  # noqa: E402
 from rosutil import NodeProcess, Probe, diagnostics_of, goal_msg, stamp_seconds  # noqa: E402
 
 
-PLANS = []  # the stabiliser's plan_horizon, when given
+PLANS = []  # the controllers' plan_horizon, when given
 
 
 def _gaps(messages) -> float:
@@ -53,7 +53,7 @@ def gait(probe, ns, rtf):
     odom = probe.listen(Odometry, f'{ns}/odom')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     procs = [NodeProcess('gait_planner', '-r', f'__ns:={ns}', '--params-file',
-                         'config/gait_planner.yaml'),
+                         'config/gait_planner.yaml', *PLANS),
              NodeProcess('roller_racer_sim', '-r', f'__ns:={ns}', '--params-file',
                          'config/roller_racer_gait.yaml', '-p', f'real_time_factor:={rtf}')]
     try:
@@ -144,7 +144,7 @@ def main() -> None:
     parser.add_argument('--runs', type=int, default=1)
     parser.add_argument('--cases', nargs='+', default=['gait', 'cart', 'unicycle', 'planner'])
     parser.add_argument('--plan-horizon', type=float, default=None,
-                        help="the stabiliser's plan_horizon (default: its shipped one)")
+                        help="the controllers' plan_horizon (default: the shipped one)")
     args = parser.parse_args()
     if args.plan_horizon is not None:
         PLANS.extend(['-p', f'plan_horizon:={args.plan_horizon}'])

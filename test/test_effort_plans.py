@@ -7,21 +7,26 @@ effort is the effort acting from that instant), whenever the plan arrived; the m
 under a plan equals an in-process Simulation under the same efforts.
 """
 
+import copy
+
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
 from nh_sim.control.closed_loop import feedback, held_feedback, predict_plan
+from nh_sim.control.gait import GaitSettings, GaitSteering
 from nh_sim.effort_plan import EffortPlan
-from nh_sim.models import CartPendulum
+from nh_sim.models import CartPendulum, RollerRacer
 from nh_sim.nodes import msgs
 from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.stabiliser_node import SPECS, make_law
 from nh_sim.simulation import Simulation
-from rosutil import NodeProcess, diagnostics_of, stamp_ns
+from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_ns
 
 NS = '/test_effort_plans'
 NODE = f'{NS}/cart_pendulum_sim'
@@ -86,7 +91,7 @@ def late_loop(delays, horizon, duration=20.0, period_ns=10_000_000):
     return max(phi[len(phi) // 2:])
 
 
-HORIZON = next(spec.default for spec in SPECS if spec.name == 'plan_horizon')  # 0.5 s
+HORIZON = 0.5  # s: plan_horizon
 DELAYS = {  # publish periods of 10 ms; the first answers in time, then late
     'late 0.2 s': [0] * 5 + [1] * 3 + [20],
     'late 0.4 s': [0] * 5 + [1] * 3 + [40],
@@ -193,7 +198,8 @@ def test_each_point_acts_at_its_instant_also_when_the_plan_comes_late(paused_car
 
 @pytest.fixture(scope='module')
 def driven_stabiliser():
-    stabiliser = NodeProcess('stabiliser', '-r', f'__ns:={NS}/driven', '-p', 'plant_source:=own')
+    stabiliser = NodeProcess('stabiliser', '-r', f'__ns:={NS}/driven', '-p', 'plant_source:=own',
+                             '-p', f'plan_horizon:={HORIZON}')
     yield stabiliser
     assert stabiliser.stop() == 0, stabiliser.output()
 
@@ -231,7 +237,7 @@ def test_the_stabiliser_answers_late_stamps_with_plans_that_keep_what_is_in_flig
     def expected(k, state, sent=None, in_flight=0):
         def answer(at, x):
             return feedback(law, x, values['max_effort'])[0]
-        points = 1 + round(values['plan_horizon'] * 1e9 / period)
+        points = 1 + round(HORIZON * 1e9 / period)
         return predict_plan(model, answer, np.array(state), k * period, period, points, sent,
                             in_flight)
     for k in range(3):
@@ -250,3 +256,56 @@ def test_the_stabiliser_answers_late_stamps_with_plans_that_keep_what_is_in_flig
     assert second.efforts[:2] == pytest.approx(plan.efforts[1:3], abs=0)
     assert second.efforts == pytest.approx(kept, abs=1e-12)
     assert driven_stabiliser.running()
+
+
+def test_the_gait_planner_answers_a_late_stamp_with_the_torques_its_steering_will_answer(
+        module_probe, processes):
+    """Driven by the probe with a goal on its own plant (drag 0.1): stamps one period
+    (20 ms) apart are answered with efforts; after a gap (the answer to 0.04 s was late by
+    0.04 s) the answer to 0.10 s is a plan whose points are the torques the steering answers
+    at 0.10, 0.12, … on the racer predicted from the measurement (the same steering run
+    in-process on the same measurements)."""
+    ns = f'{NS}/gait'
+    processes.append(NodeProcess('gait_planner', '-r', f'__ns:={ns}', '-p', 'plant_source:=own',
+                                 '-p', 'wheel_damping:=0.1', '-p', f'plan_horizon:={HORIZON}'))
+    probe = module_probe
+    efforts = probe.listen(Float64MultiArray, f'{ns}/effort_cmd')
+    plans = probe.listen(JointTrajectory, f'{ns}/effort_plan')
+    diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
+    odom_pub = probe.publisher(Odometry, f'{ns}/odom', 30)
+    joint_pub = probe.publisher(JointState, f'{ns}/joint_states', 30)
+    probe.wait_for(lambda: diagnostics_of(diagnostics, f'{ns}/gait_planner'), 30, 'the planner')
+    probe.publisher(PoseStamped, f'{ns}/goal_pose', 30).publish(goal_msg(1.0, 0.3))
+    probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{ns}/gait_planner') or {})
+                   .get('state') == 'steering', 10, 'steering')
+    steering = GaitSteering(RollerRacer(wheel_damping=0.1), GaitSettings())
+    assert steering.set_goal((1.0, 0.3)) is None
+    period, state = 20_000_000, [0.0, 0.0, 0.0, 0.1, 0.05, -0.2]
+
+    def measure(stamp_ns):
+        odom, joints = Odometry(), JointState(name=['handlebar'], position=[state[3]],
+                                              velocity=[state[5]])
+        odom.header.stamp = joints.header.stamp = msgs.time_msg(stamp_ns * 1e-9)
+        odom.header.frame_id = 'odom'
+        odom.pose.pose.orientation.w = 1.0
+        odom.twist.twist.linear.x = state[4]
+        counts = len(efforts), len(plans)
+        odom_pub.publish(odom)
+        joint_pub.publish(joints)
+        probe.wait_for(lambda: (len(efforts), len(plans)) != counts, 10, 'an answer')
+        return plans[-1] if len(plans) > counts[1] else efforts[-1]
+    for k in range(3):
+        answer = measure(k * period)
+        assert answer.data[0] == steering.on_measurement(k * period * 1e-9, state)
+    before = copy.copy(steering)
+    plan, reason = msgs.plan_to_input(measure(5 * period), RollerRacer.input_names)
+    assert reason is None and plan.start_ns == 5 * period
+    assert len(plan.offsets_ns) == 1 + round(HORIZON * 1e9 / period)
+
+    def answer(at, x):
+        return before.on_measurement(at * 1e-9, x)
+    expected = predict_plan(steering.model, answer, np.array(state), 5 * period, period,
+                            len(plan.offsets_ns))
+    assert plan.efforts[0, 0] == steering.on_measurement(5 * period * 1e-9, state)
+    assert plan.efforts == pytest.approx(expected, abs=1e-12)
+    assert len(set(plan.efforts[:, 0])) > 10  # the gait's torques, not one held value

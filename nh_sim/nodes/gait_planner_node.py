@@ -13,10 +13,14 @@ the simulator node and followed (:mod:`nh_sim.nodes.plant_parameters`; a change 
 at the next measurement stamp, the cycle map re-designed); this node's own, with the
 simulator's names and defaults, are the fallback. Answers that come too late
 (``max_lateness``, :mod:`nh_sim.nodes.lateness`) stop the gait and hold the handlebar.
+With ``plan_horizon`` > 0, answers that come late are effort plans on ``effort_plan``: the
+torques the steering will answer over the horizon, predicted over the racer
+(:func:`~nh_sim.control.closed_loop.predict_plan`).
 """
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import math
 
@@ -28,7 +32,9 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
+from trajectory_msgs.msg import JointTrajectory
 
+from nh_sim.control.closed_loop import predict_plan
 from nh_sim.control.gait import GaitSettings, GaitSteering
 from nh_sim.models import RollerRacer
 from nh_sim.nodes import msgs
@@ -62,9 +68,14 @@ SPECS = [
     Spec('max_attempts', DEFAULTS.max_attempts, 'roll-outs that stop outside goal_tolerance '
          'before giving up', 1, 1000),
     Spec('max_lateness', 0.2, 'answers later than this on the mean of the last ten (s of '
-         'stamp time beyond the publish period) stop the gait and hold the handlebar (less '
-         'late ones are compensated by predicting the handlebar)',
+         'stamp time beyond the publish period and the plans\' horizon) stop the gait and '
+         'hold the handlebar (less late ones are compensated by predicting the handlebar)',
          0.0, 60.0),
+    Spec('plan_horizon', 0.0, 'effort plans (opt-in): once answers have come late (beside '
+         'a simulator running free faster than this node keeps up with), each answer is an '
+         'effort plan on effort_plan, if the plant subscribes it: the answers to the '
+         'measurements of this horizon to come (s of stamp time), predicted over the plant; '
+         '0: effort_cmd only', 0.0, 10.0),
     Spec('odom_frame_id', 'odom', 'the frame goals must be given in', read_only=True),
 ]
 PLANT_SPECS = [s for s in physical_specs(RollerRacer) if s.name not in SHAPE_MODE_ONLY]
@@ -93,6 +104,9 @@ class GaitPlannerNode(GuardedNode):
         self._ignored = 0
         self._reported_state = None
         self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
+        self._plan_pub = self.create_publisher(JointTrajectory, 'effort_plan', QOS)
+        self._plan_sent = None  # (stamp in ns, efforts): the plan answered last, if it was one
+        self._plans = 0
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
         for topic, kind in (('odom', Odometry), ('joint_states', JointState)):
             # only the newest waits: a planner that falls behind (a cycle's choice takes tens
@@ -195,18 +209,48 @@ class GaitPlannerNode(GuardedNode):
             return
         if stamp < self._last_stamp:
             self._lateness.restart()
+            self._plan_sent = None
         self._lateness.seen(stamp)
         self._last_stamp = stamp
         self._take_plant(stamp)
+        points = self._lateness.plan_points(self._p['plan_horizon']) \
+            if self._plan_pub.get_subscription_count() else 1  # a plant that takes plans
+        late = not self._lateness.keeping_up
+        before = copy.copy(self._steering) if points > 1 else None  # all its changes rebind
         effort = self._steering.on_measurement(stamp * 1e-9, state,
-                                               self._pub.get_subscription_count() > 0,
-                                               late=not self._lateness.keeping_up,
-                                               delay=self._lateness.delay)
-        if effort is not None:
+                                               self._pub.get_subscription_count() > 0
+                                               or points > 1, late=late,
+                                               delay=0.0 if points > 1 else self._lateness.delay)
+        if effort is not None and points > 1:
+            self._answer_plan(stamp, state, before, points, late)
+        elif effort is not None:
             self._pub.publish(Float64MultiArray(data=[float(effort)]))
             self._lateness.answered(stamp)
+            self._plan_sent = None
         if self._steering.state != self._reported_state:
             self._publish_diagnostics()
+
+    def _answer_plan(self, stamp: int, state, steering: GaitSteering, points: int,
+                     late: bool) -> None:
+        """Answer ``stamp`` with the torques ``steering`` (a copy of the steering as it was
+        before this stamp) will answer at the next ``points`` measurements, predicted over
+        the plant from ``state``; the instants the plan sent before covers within the recent
+        peak lateness keep its torques (:func:`predict_plan`)."""
+        period_ns = round(self._lateness.period * 1e9)
+        torque = 0.0
+
+        def answer(at, x):
+            nonlocal torque
+            answered = steering.on_measurement(at * 1e-9, x, True, late=late)
+            torque = torque if answered is None else answered  # quiet: the last one holds
+            return torque
+        efforts = predict_plan(self._steering.model, answer, state, stamp, period_ns, points,
+                               self._plan_sent, self._lateness.in_flight)
+        self._plan_pub.publish(msgs.plan_msg(RollerRacer.input_names, stamp,
+                                             [k * period_ns for k in range(points)], efforts))
+        self._plans += 1
+        self._lateness.answered(stamp, (points - 1) * period_ns * 1e-9)
+        self._plan_sent = (stamp, efforts)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         position = msg.pose.position
@@ -252,6 +296,8 @@ class GaitPlannerNode(GuardedNode):
             'max_offset': f'{s.max_offset:.6g}',
             'direction_of_travel': 'forward' if s.direction > 0 else 'backward',
             'rejected_goals': str(self._rejected_goals),
+            'answered_with_plans': str(self._plans),
+            'plan_horizon': f'{self._p["plan_horizon"]:g}',
             'ignored_measurements': str(self._ignored),
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()

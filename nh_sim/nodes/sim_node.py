@@ -1,7 +1,7 @@
 """The one generic simulator node: any :class:`~nh_sim.models.base.Model` on ROS 2 topics.
 
-Interface (DESIGN.md §2): ``cmd_vel`` (kinematic mode) or ``effort_cmd``
-(dynamic mode) in; ``odom``, ``ground_truth``, ``joint_states``, ``markers``,
+Interface (DESIGN.md §2): ``cmd_vel`` (kinematic mode) or ``effort_cmd`` and
+``effort_plan`` (dynamic mode; :mod:`nh_sim.effort_plan`) in; ``odom``, ``ground_truth``, ``joint_states``, ``markers``,
 ``/diagnostics`` and optionally ``/clock`` out; ``~/reset`` and ``~/step`` services.
 ``odom`` is the truth unless ``twist_noise_stddev`` makes it a noisy dead-reckoned
 reading (:mod:`nh_sim.odometry_noise`); ``ground_truth`` is always exact; ``markers``
@@ -173,8 +173,9 @@ class VehicleTopics:
         if mode == 'dynamic':
             self._subscription = node.create_subscription(
                 Float64MultiArray, prefix + 'effort_cmd', self._on_effort, QOS, **sub_events)
-            self._plan_subscription = node.create_subscription(
-                JointTrajectory, prefix + 'effort_plan', self._on_plan, QOS, **sub_events)
+            if not quiet:  # a fleet's vehicles take effort_cmd only
+                self._plan_subscription = node.create_subscription(
+                    JointTrajectory, prefix + 'effort_plan', self._on_plan, QOS, **sub_events)
         elif mode == 'kinematic' and stamped:
             self._subscription = node.create_subscription(
                 TwistStamped, prefix + 'cmd_vel', lambda msg: self._on_twist(msg.twist), QOS,

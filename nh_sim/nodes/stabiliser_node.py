@@ -23,7 +23,11 @@ starts a new run (a restarted simulator): the hold is dropped. ``measurement_tim
 (stamp time) bounds how far apart the satellite's ``odom`` and ``joint_states`` may be.
 Where the law must not act (law off, a measurement that is malformed, non-finite or an
 odd quaternion, outside the law's domain, a non-finite value of the law) the answer
-is zero, with a throttled warning and the reason in ``/diagnostics``.
+is zero, with a throttled warning and the reason in ``/diagnostics``. With
+``plan_horizon`` > 0, once answers have come late and the plant subscribes ``effort_plan``,
+each answer is an effort plan there instead (:mod:`nh_sim.effort_plan`): the answers to the
+measurements of the horizon to come, predicted over the plant
+(:func:`~nh_sim.control.closed_loop.predict_plan`).
 """
 
 from __future__ import annotations
@@ -70,11 +74,11 @@ SPECS = [
     Spec('max_lateness', 0.02, 'answers later than this on the mean of the last ten (s of '
          'stamp time beyond the publish period and the plans\' horizon) are reported as not '
          'keeping up', 0.0, 60.0),
-    Spec('plan_horizon', 0.5, 'once answers have come late (beside a simulator running '
-         'free faster than this node keeps up with), each answer is an effort plan on '
-         'effort_plan, if the plant subscribes it: the answers to the measurements of this '
-         'horizon to come (s of stamp time), predicted over the plant; 0: effort_cmd only',
-         0.0, 10.0),
+    Spec('plan_horizon', 0.0, 'effort plans (opt-in): once answers have come late (beside '
+         'a simulator running free faster than this node keeps up with), each answer is an '
+         'effort plan on effort_plan, if the plant subscribes it: the answers to the '
+         'measurements of this horizon to come (s of stamp time), predicted over the plant; '
+         '0: effort_cmd only', 0.0, 10.0),
     Spec('measurement_timeout', 0.5, 'satellite: odom and joint_states further apart than '
          'this (s, stamp time) are not paired; the answer is zero', 0.001, 60.0),
     Spec('kappa', 20.0, 'cart-pendulum kinetic shaping gain (> M/m)', 0.0, 1e6),
