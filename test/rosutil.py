@@ -49,6 +49,16 @@ class Probe:
                 msg_type, topic, self.inbox[topic].append, QOS)
         return self.inbox[topic]
 
+    def record(self, msg_type, topic: str) -> list:
+        """Every message on ``topic`` from now on, in a list of its own: a reader queue of
+        10000 (the inbox's 1000 is for waiting; this is for counting a whole run, so that a
+        busy probe drops none)."""
+        messages = []
+        self.node.create_subscription(msg_type, topic, messages.append,
+                                      QoSProfile(depth=10000,
+                                                 reliability=ReliabilityPolicy.RELIABLE))
+        return messages
+
     def publisher(self, msg_type, topic: str, timeout: float = 10.0):
         """A publisher on ``topic``, returned once a subscriber has matched."""
         pub = self.node.create_publisher(msg_type, topic, QOS)

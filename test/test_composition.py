@@ -11,7 +11,6 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from nh_sim.control.closed_loop import run_closed_loop
@@ -30,13 +29,6 @@ LOCKSTEP_TIMES, LOCKSTEP_STATES, _ = run_closed_loop(CartPendulum(), LAW, [0.0, 
                                                     JUDGED_AT + 0.01, max_effort=50.0)
 
 
-def recorded(probe, msg_type, topic):
-    messages = []
-    probe.node.create_subscription(msg_type, topic, messages.append,
-                                   QoSProfile(depth=10000,
-                                              reliability=ReliabilityPolicy.RELIABLE))
-    return messages
-
 
 def stop(*processes):
     codes = stop_all(processes)
@@ -46,7 +38,7 @@ def stop(*processes):
 
 def cart_run(probe, sim_args, stabiliser_args, stabiliser_first, wall_timeout,
              unpause=False):
-    joints = recorded(probe, JointState, '/joint_states')
+    joints = probe.record(JointState, '/joint_states')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     first = ('stabiliser', *stabiliser_args) if stabiliser_first else \
         ('cart_pendulum_sim', *sim_args)
@@ -117,7 +109,7 @@ def test_paused_start_then_the_stabiliser_then_unpause(probe):
 
 
 def test_no_flags_the_upright_pendulum_stays(probe):
-    joints = recorded(probe, JointState, '/joint_states')
+    joints = probe.record(JointState, '/joint_states')
     processes = [NodeProcess('cart_pendulum_sim'), NodeProcess('stabiliser')]
     try:
         probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= 2.0, 30.0,
@@ -129,7 +121,7 @@ def test_no_flags_the_upright_pendulum_stays(probe):
 
 def planner_run(probe, ns, goal, **sim_parameters):
     """disk_sim + planner (no flags but ``sim_parameters``) to ``goal``: the final odom."""
-    odom = recorded(probe, Odometry, f'{ns}/odom')
+    odom = probe.record(Odometry, f'{ns}/odom')
     probe.listen(Odometry, f'{ns}/odom')  # for settled()
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     processes = [started('disk_sim', ns, **sim_parameters), started('planner', ns)]

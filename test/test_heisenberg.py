@@ -16,7 +16,6 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
@@ -105,12 +104,6 @@ def test_a_state_off_the_constraint_is_refused():
 
 # --- over topics -----------------------------------------------------------------------
 
-def recorded(probe, msg_type, topic):
-    messages = []
-    probe.node.create_subscription(msg_type, topic, messages.append,
-                                   QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE))
-    return messages
-
 
 @pytest.mark.parametrize('mode', ['dynamic', 'kinematic'])
 def test_over_topics_paused_and_stepped_equal_the_simulation(probe, mode):
@@ -118,7 +111,7 @@ def test_over_topics_paused_and_stepped_equal_the_simulation(probe, mode):
     x0 = on_constraint(0.3, -0.2, 0.1, 0.4, 0.5)
     process = started('heisenberg_sim', ns, mode=mode, paused=True, cmd_vel_timeout=0.0,
                       initial_state=x0)
-    odom = recorded(probe, Odometry, f'{ns}/odom')
+    odom = probe.record(Odometry, f'{ns}/odom')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     try:
         probe.wait_for(lambda: odom or not process.running(), 30.0, 'odom')
@@ -173,7 +166,7 @@ def test_the_effort_planner_steers_the_dynamic_system_to_the_goal(goal):
 def test_over_topics_in_lockstep_the_planner_steers_heisenberg_sim(probe):
     ns, goal = '/test_heisenberg_planner', (1.0, 0.5, 0.6)
     _, times, states, _ = drive_to_goal(MODEL, goal)  # lock-step is this sampled loop
-    odom = recorded(probe, Odometry, f'{ns}/odom')
+    odom = probe.record(Odometry, f'{ns}/odom')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     processes = [started('heisenberg_sim', ns, mode='dynamic', lockstep=True,
                          real_time_factor=0.0),

@@ -16,7 +16,6 @@ import pytest
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Empty
@@ -411,14 +410,6 @@ def test_the_shipped_unicycle_config_answers_wheel_and_rotor_torques(probe):
         assert process.stop() == 0, process.output()
 
 
-def recorded(probe, msg_type, topic: str) -> list:
-    """Every message on ``topic`` (a deep reader queue: a busy probe drops none)."""
-    messages = []
-    probe.node.create_subscription(msg_type, topic, messages.append,
-                                   QoSProfile(depth=10000,
-                                              reliability=ReliabilityPolicy.RELIABLE))
-    return messages
-
 
 def wait_first(probe, msg_type, topic: str, timeout: float) -> None:
     """Wait for a message on ``topic``, then stop listening (a busy probe lags)."""
@@ -446,7 +437,7 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
     the probe's backlog took the CPU: in one busy run every later test of the module went
     unanswered)."""
     full, off = '/test_cart_full', '/test_cart_off'
-    measured = {ns: recorded(probe, JointState, f'{ns}/joint_states') for ns in (full, off)}
+    measured = {ns: probe.record(JointState, f'{ns}/joint_states') for ns in (full, off)}
     efforts = probe.listen(Float64MultiArray, f'{full}/effort_cmd')
     start = dict(initial_state=[0.0, 0.5, 0.0, 0.0], publish_rate=100.0,
                  real_time_factor=0.02, lockstep=True)
@@ -523,7 +514,7 @@ def test_satellite_middle_axis_spin_held_by_the_damped_rotor_law_and_lost_withou
     reset message on are judged."""
     laws = {'/test_satellite_full': 'full', '/test_satellite_off': 'off'}
     initial = [1.0, 0.0, 0.0, 0.0, 0.01, 1.0, 0.01, 0.0, 0.0]
-    odom = {ns: recorded(probe, Odometry, f'{ns}/odom') for ns in laws}
+    odom = {ns: probe.record(Odometry, f'{ns}/odom') for ns in laws}
     for ns, law in laws.items():
         processes.extend(start_pair(ns, law, dict(real_time_factor=4.0, lockstep=True,
                                                   publish_clock=law == 'full',
@@ -562,8 +553,8 @@ def test_unicycle_kept_upright_in_lockstep_by_the_default_law_and_falls_without(
     model = UnicycleRotor()
     x0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5 * model.critical_wheel_rate, 0.0]
     laws = {'/test_unicycle_full': 'full', '/test_unicycle_off': 'off'}
-    measured = {ns: recorded(probe, JointState, f'{ns}/joint_states') for ns in laws}
-    efforts = recorded(probe, Float64MultiArray, '/test_unicycle_full/effort_cmd')
+    measured = {ns: probe.record(JointState, f'{ns}/joint_states') for ns in laws}
+    efforts = probe.record(Float64MultiArray, '/test_unicycle_full/effort_cmd')
     for ns, law in laws.items():
         processes.append(started('stabiliser', ns, system='unicycle_rotor', law=law,
                                  use_sim_time=True))

@@ -9,7 +9,6 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control.tracking import PLANTS, computed_torque, drive_to_goal, measured
@@ -89,18 +88,12 @@ def test_disk_velocities_meet_the_reference_at_every_sample():
         assert measured(model, state)[1] == pytest.approx(reference, abs=1e-9)
 
 
-def recorded(probe, msg_type, topic):
-    messages = []
-    probe.node.create_subscription(msg_type, topic, messages.append,
-                                   QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE))
-    return messages
-
 
 @pytest.mark.parametrize('plant', SIMULATORS)
 def test_over_topics_in_lockstep_the_plant_reaches_the_goal_as_without_ros(probe, plant):
     ns = f'/test_tracking_{plant}'
-    odom = recorded(probe, Odometry, f'{ns}/odom')
-    efforts = recorded(probe, Float64MultiArray, f'{ns}/effort_cmd')
+    odom = probe.record(Odometry, f'{ns}/odom')
+    efforts = probe.record(Float64MultiArray, f'{ns}/effort_cmd')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     processes = [started(SIMULATORS[plant], ns, mode='dynamic', lockstep=True,
                          real_time_factor=0.0),
