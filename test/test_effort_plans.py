@@ -111,6 +111,30 @@ def test_answers_in_time_are_efforts_and_equal_without_plans():
     assert late_loop([0], HORIZON) == late_loop([0], 0.0) < 1e-3
 
 
+def test_a_late_answer_after_a_plan_is_late_only_by_what_the_plan_did_not_cover():
+    period = 10_000_000
+    lateness = Lateness(0.02)
+    lateness.seen(0)
+    lateness.answered(0)
+    lateness.seen(period)                      # in time: the period
+    lateness.answered(period, 0.1)             # a plan of 0.1 s
+    lateness.seen(6 * period)                  # 0.04 s late, after an effort: uncovered
+    assert lateness.last == pytest.approx(0.04) and lateness.uncovered == pytest.approx(0.02)
+    lateness.answered(6 * period, 0.1)
+    lateness.seen(12 * period)                 # 0.05 s late after 0.04 s, within 0.1 s
+    assert lateness.last == pytest.approx(0.05)
+    assert lateness.uncovered == pytest.approx((0.0 + 0.04 + 0.0) / 3)
+    lateness.answered(12 * period, 0.05)
+    lateness.seen(19 * period)                 # 0.06 s after 0.05 s: 0.01 beyond the 0.1 s
+    assert lateness.uncovered == pytest.approx((0.0 + 0.04 + 0.0 + 0.01) / 4)
+    assert lateness.late_answers == 1 and lateness.keeping_up
+    lateness.answered(19 * period)
+    lateness.seen(26 * period)                 # 0.06 s after 0.06 s: 0.07 beyond the 0.05 s
+    assert lateness.uncovered == pytest.approx((0.0 + 0.04 + 0.0 + 0.01 + 0.07) / 5)
+    assert lateness.late_answers == 2 and not lateness.keeping_up
+    assert lateness.plan_points(0.1) == 11 and lateness.in_flight == 6
+
+
 def _bad(change):
     msg = msgs.plan_msg(['u'], 10**9, [0, 10, 20], [[1.0], [2.0], [3.0]])
     change(msg)
