@@ -6,8 +6,9 @@ to start), waits until its node is in the ROS graph, lets it run a random 0–0.
 (timers, takes and publications in flight), sends the signal to the group and waits
 for the exit. A cycle passes when the code is 0 and nothing was printed to stderr
 that looks like a failure (a traceback, an error log, "cannot start"). A refused
-start (code 2) counts as such, not as a pass. Not part of the test suite (it runs
-for hours at 200 cycles × 17 executables × 2 signals); run as
+start (code 2) counts as such, not as a pass. Not part of the test suite (200 cycles ×
+19 executables × 2 signals is about 4 hours of cycles in one stream; streams of
+different executables in different domains run side by side); run as
 
     ./dev bench start_stop --cycles 200 [--executables disk_sim planner] [--signals INT]
 
