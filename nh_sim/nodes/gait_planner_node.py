@@ -32,9 +32,7 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
-from trajectory_msgs.msg import JointTrajectory
 
-from nh_sim.control.closed_loop import predict_plan
 from nh_sim.control.gait import GaitSettings, GaitSteering
 from nh_sim.models import RollerRacer
 from nh_sim.nodes import msgs
@@ -42,6 +40,7 @@ from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
+from nh_sim.nodes.plan_answers import PlanAnswers
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
 from nh_sim.nodes.planner_node import NEWEST, goal_problem, pose_problem, yaw_of
 from nh_sim.nodes.sim_node import QOS
@@ -104,9 +103,7 @@ class GaitPlannerNode(GuardedNode):
         self._ignored = 0
         self._reported_state = None
         self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
-        self._plan_pub = self.create_publisher(JointTrajectory, 'effort_plan', QOS)
-        self._plan_sent = None  # (stamp in ns, efforts): the plan answered last, if it was one
-        self._plans = 0
+        self._plans = PlanAnswers(self, RollerRacer.input_names, self._lateness)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
         for topic, kind in (('odom', Odometry), ('joint_states', JointState)):
             # only the newest waits: a planner that falls behind (a cycle's choice takes tens
@@ -209,12 +206,11 @@ class GaitPlannerNode(GuardedNode):
             return
         if stamp < self._last_stamp:
             self._lateness.restart()
-            self._plan_sent = None
+            self._plans.forget()
         self._lateness.seen(stamp)
         self._last_stamp = stamp
         self._take_plant(stamp)
-        points = self._lateness.plan_points(self._p['plan_horizon']) \
-            if self._plan_pub.get_subscription_count() else 1  # a plant that takes plans
+        points = self._plans.points(self._p['plan_horizon'])
         late = not self._lateness.keeping_up
         before = copy.copy(self._steering) if points > 1 else None  # all its changes rebind
         effort = self._steering.on_measurement(stamp * 1e-9, state,
@@ -226,7 +222,7 @@ class GaitPlannerNode(GuardedNode):
         elif effort is not None:
             self._pub.publish(Float64MultiArray(data=[float(effort)]))
             self._lateness.answered(stamp)
-            self._plan_sent = None
+            self._plans.forget()
         if self._steering.state != self._reported_state:
             self._publish_diagnostics()
 
@@ -236,7 +232,6 @@ class GaitPlannerNode(GuardedNode):
         before this stamp) will answer at the next ``points`` measurements, predicted over
         the plant from ``state``; the instants the plan sent before covers within the recent
         peak lateness keep its torques (:func:`predict_plan`)."""
-        period_ns = round(self._lateness.period * 1e9)
         torque = 0.0
 
         def answer(at, x):
@@ -244,13 +239,8 @@ class GaitPlannerNode(GuardedNode):
             answered = steering.on_measurement(at * 1e-9, x, True, late=late)
             torque = torque if answered is None else answered  # quiet: the last one holds
             return torque
-        efforts = predict_plan(self._steering.model, answer, state, stamp, period_ns, points,
-                               self._plan_sent, self._lateness.in_flight)
-        self._plan_pub.publish(msgs.plan_msg(RollerRacer.input_names, stamp,
-                                             [k * period_ns for k in range(points)], efforts))
-        self._plans += 1
-        self._lateness.answered(stamp, (points - 1) * period_ns * 1e-9)
-        self._plan_sent = (stamp, efforts)
+        _, horizon = self._plans.send(self._steering.model, answer, state, stamp, points)
+        self._lateness.answered(stamp, horizon)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         position = msg.pose.position
@@ -296,7 +286,7 @@ class GaitPlannerNode(GuardedNode):
             'max_offset': f'{s.max_offset:.6g}',
             'direction_of_travel': 'forward' if s.direction > 0 else 'backward',
             'rejected_goals': str(self._rejected_goals),
-            'answered_with_plans': str(self._plans),
+            'answered_with_plans': str(self._plans.count),
             'plan_horizon': f'{self._p["plan_horizon"]:g}',
             'ignored_measurements': str(self._ignored),
             'callback_exceptions': str(self.callback_exception_count),

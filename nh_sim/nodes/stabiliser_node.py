@@ -42,16 +42,16 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
-from trajectory_msgs.msg import JointTrajectory
 
 from nh_sim.control import energy_shaping as shaping
-from nh_sim.control.closed_loop import held_feedback, predict_plan
+from nh_sim.control.closed_loop import held_feedback
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
+from nh_sim.nodes.plan_answers import PlanAnswers
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
 from nh_sim.nodes.planner_node import NEWEST
 from nh_sim.nodes.sim_node import QOS
@@ -157,7 +157,7 @@ class StabiliserNode(GuardedNode):
         self._lateness = Lateness(values['max_lateness'])
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._latest = {}  # topic -> (stamp in ns, message)
-        self._unicycle_odom = None  # (stamp in ns, message): the newest odom (unicycle)
+        self._unicycle_odom = None  # (stamp in ns, message): the newest odom (unicycle plans)
         self._last_stamp = None  # the stamp answered last (ns)
         self._heard = False  # whether that answer had a subscriber
         self._answers = 0
@@ -166,9 +166,7 @@ class StabiliserNode(GuardedNode):
         self._reported = self._reason  # the kind of reason reported last (None: acting)
         self._logged = {}  # kind -> when it was logged last (steady time)
         self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
-        self._plan_pub = self.create_publisher(JointTrajectory, 'effort_plan', QOS)
-        self._plans = 0
-        self._plan_sent = None  # (stamp in ns, efforts): the plan answered last, if it was one
+        self._plans = PlanAnswers(self, self._model_class.input_names, self._lateness)
         # only the newest waits: a stabiliser that falls behind answers the newest measurement
         # (and measures how late it is), not a backlog
         self.create_subscription(JointState, 'joint_states',
@@ -176,8 +174,6 @@ class StabiliserNode(GuardedNode):
         if system == 'satellite':
             self.create_subscription(Odometry, 'odom',
                                      lambda msg: self._on_measurement('odom', msg), NEWEST)
-        elif system == 'unicycle_rotor':  # the heading rate, for plans only (the law needs none)
-            self.create_subscription(Odometry, 'odom', self._on_unicycle_odom, NEWEST)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
         self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
         self.get_logger().info(f'{system}: law {self._values["law"]}, answering every new '
@@ -259,8 +255,9 @@ class StabiliserNode(GuardedNode):
                 f'{stamp * 1e-9:.6f} s: a new run (simulator restarted); the hold is dropped',
                 throttle_duration_sec=1.0)
             self._latest = {k: v for k, v in self._latest.items() if v[0] <= stamp}
-            self._last_stamp, self._hold, self._plan_sent = None, None, None
+            self._last_stamp, self._hold = None, None
             self._lateness.restart()
+            self._plans.forget()
         self._latest[topic] = (stamp, msg)
         self._lateness.seen(stamp)
         if stamp == self._last_stamp and self._heard:
@@ -283,8 +280,7 @@ class StabiliserNode(GuardedNode):
         if reason is None:
             hold = self._hold
             effort, reason = self._evaluate(stamp, state)
-            points = self._lateness.plan_points(self._values['plan_horizon']) \
-                if self._plan_pub.get_subscription_count() else 1  # a plant that takes plans
+            points = self._plans.points(self._values['plan_horizon'])
             start = self._plan_start(stamp, state) if reason is None and points > 1 else None
             if start is not None:
                 self._answer_plan(stamp, start, hold, points)
@@ -351,11 +347,15 @@ class StabiliserNode(GuardedNode):
         heading rate φ' is not in joint_states: it is read from the odom of the same
         stamp, whose body rates are (−θ', −φ' sin θ, φ' cos θ) (the tilted frame of
         :func:`~nh_sim.models.falling_disk.tilted_disk_outputs`); heading and contact
-        point do not enter the equations and stay 0."""
+        point do not enter the equations and stay 0. Its odom is subscribed at the first
+        plan (until then its first plans are efforts), not while plans are off."""
         if self._model_class is not UnicycleRotor:
             return state
+        if self._unicycle_odom is None:
+            self._unicycle_odom = (None, None)
+            self.create_subscription(Odometry, 'odom', self._on_unicycle_odom, NEWEST)
         stamped = self._unicycle_odom
-        if stamped is None or stamped[0] != stamp:
+        if stamped[0] != stamp:
             return None
         w, theta = stamped[1].twist.twist.angular, state[0]
         phi_dot = w.z * math.cos(theta) - w.y * math.sin(theta)
@@ -370,37 +370,30 @@ class StabiliserNode(GuardedNode):
         publish period), predicted over the plant in force from ``state`` with the hold
         as it was before this stamp; the instants the plan sent before covers within the
         recent peak lateness keep its efforts (:func:`predict_plan`)."""
-        period_ns = round(self._lateness.period * 1e9)
         law, max_effort, hold_ns = self._law, self._values['max_effort'], self._period_ns
 
         def answer(at, x):
             nonlocal hold
             effort, _, hold = held_feedback(law, hold, at, x, hold_ns, max_effort)
             return effort
-        efforts = predict_plan(self._model, answer, state, stamp, period_ns, points,
-                               self._plan_sent, self._lateness.in_flight)
-        self._plan_pub.publish(msgs.plan_msg(self._model_class.input_names, stamp,
-                                             [k * period_ns for k in range(points)], efforts))
-        self._plans += 1
-        self._answered(stamp, efforts[0], None, (points - 1) * period_ns * 1e-9,
-                       self._plan_pub)
-        self._plan_sent = (stamp, efforts)
+        efforts, horizon = self._plans.send(self._model, answer, state, stamp, points)
+        self._answered(stamp, efforts[0], None, horizon, self._plans.heard())
 
     def _answer(self, stamp: int, effort, reason: str | None) -> None:
         """Publish ``effort`` (a scalar is sent to every input of the plant)."""
         effort = np.zeros(len(self._model_class.input_names)) + effort
         self._pub.publish(Float64MultiArray(data=[float(u) for u in effort]))
-        self._answered(stamp, effort, reason, 0.0, self._pub)
-        self._plan_sent = None
+        self._answered(stamp, effort, reason, 0.0, self._pub.get_subscription_count() > 0)
+        self._plans.forget()
 
     def _answered(self, stamp: int, effort, reason: str | None, horizon: float,
-                  publisher) -> None:
-        """The bookkeeping of an answer to ``stamp`` (a plan of ``horizon`` s, or 0) sent
-        on ``publisher``."""
+                  heard: bool) -> None:
+        """The bookkeeping of an answer to ``stamp`` (a plan of ``horizon`` s, or 0), which
+        a subscriber ``heard``."""
         if stamp != self._last_stamp:
             self._answers += 1
             self._lateness.answered(stamp, horizon)
-        self._last_stamp, self._heard = stamp, publisher.get_subscription_count() > 0
+        self._last_stamp, self._heard = stamp, heard
         self._effort, self._reason = effort, reason
         self._report(reason)
 
@@ -442,7 +435,7 @@ class StabiliserNode(GuardedNode):
             'last_effort': ' '.join(f'{u:.9g}' for u in self._effort),
             'last_stamp': '' if last is None else f'{last * 1e-9:.9f}',
             'answered_stamps': str(self._answers),
-            'answered_with_plans': str(self._plans),
+            'answered_with_plans': str(self._plans.count),
             'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
             'callback_exceptions': str(self.callback_exception_count),
