@@ -8,6 +8,10 @@ read it: header profile ``ros2``; one schema per message type, named
 by every type it uses (a line of 80 ``=``, then ``MSG: pkg/Type`` and its text);
 one channel per topic, message encoding ``cdr`` (the serialized bytes exactly as
 received), with the publishers' QoS under ``offered_qos_profiles`` (rosbag2's YAML).
+Each message's ``sequence`` is the publisher's sequence number when the middleware
+gives one (the MCAP specification: "message counter assigned by publisher"; Fast DDS
+does), so a gap in a one-publisher channel's sequence is a message that never reached
+the recorder; otherwise it is the writer's own count of the file's messages.
 
 No ROS node here: messages are serialized bytes in, and read back either as the
 ROS message classes (when their Python packages are importable) or, for types that
@@ -29,6 +33,7 @@ MESSAGE_ENCODING = 'cdr'
 DEFINITION_SEPARATOR = '=' * 80
 MAGIC = b'\x89MCAP0\r\n'  # the first and the last bytes of every complete MCAP file
 ROS_DISTRO = 'jazzy'
+SEQUENCE_MODULUS = 2 ** 32  # MCAP's Message.sequence is a uint32
 
 
 class RecordingError(Exception):
@@ -131,7 +136,6 @@ class Writer:
         self._mcap.start(profile=PROFILE, library=library)
         self._mcap.add_metadata('rosbag2', {'ROS_DISTRO': ROS_DISTRO})
         self._schemas: dict[str, int] = {}
-        self._sequence = 0
         self.message_count = 0
 
     def add_topic(self, topic: str, type_name: str, offered_qos_profiles: str = '') -> int:
@@ -143,11 +147,15 @@ class Writer:
             topic, MESSAGE_ENCODING, self._schemas[type_name],
             {'offered_qos_profiles': offered_qos_profiles})
 
-    def write(self, channel: int, data: bytes, log_time: int, publish_time: int) -> None:
-        """One serialized (CDR) message; times in nanoseconds."""
-        self._sequence += 1
-        self._mcap.add_message(channel, log_time, bytes(data), publish_time, self._sequence)
+    def write(self, channel: int, data: bytes, log_time: int, publish_time: int,
+              sequence: int | None = None) -> None:
+        """One serialized (CDR) message; times in nanoseconds; ``sequence`` the
+        publisher's sequence number (kept modulo 2**32, MCAP's field), None for the
+        file's own count."""
         self.message_count += 1
+        number = self.message_count if sequence is None else sequence
+        self._mcap.add_message(channel, log_time, bytes(data), publish_time,
+                               number % SEQUENCE_MODULUS)
 
     def close(self) -> None:
         """Write the summary and the footer (a file without them reads as truncated)."""
@@ -160,12 +168,14 @@ class Writer:
 
 @dataclasses.dataclass(frozen=True)
 class Recorded:
-    """One recorded message: its topic and type, the times (ns) and the message itself."""
+    """One recorded message: its topic and type, the times (ns), its sequence number
+    (see :class:`Writer`) and the message itself."""
 
     topic: str
     type_name: str
     log_time: int
     publish_time: int
+    sequence: int
     message: object
 
 
@@ -215,7 +225,8 @@ def read(path: str | Path, topics: list[str] | None = None) -> Iterator[Recorded
                 if schema.id not in decoders:
                     decoders[schema.id] = _decoder(schema, fallback)
                 yield Recorded(channel.topic, schema.name, message.log_time,
-                               message.publish_time, decoders[schema.id](message.data))
+                               message.publish_time, message.sequence,
+                               decoders[schema.id](message.data))
         except RecordingError:
             raise
         except (McapError, EOFError, ValueError, KeyError, OSError) as error:

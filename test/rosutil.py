@@ -49,12 +49,14 @@ class Probe:
                 msg_type, topic, self.inbox[topic].append, QOS)
         return self.inbox[topic]
 
-    def record(self, msg_type, topic: str) -> list:
+    def record(self, msg_type, topic: str, numbered: bool = False) -> list:
         """Every message on ``topic`` from now on, in a list of its own: a reader queue of
         10000 (the inbox's 1000 is for waiting; this is for counting a whole run, so that a
-        busy probe drops none)."""
+        busy probe drops none). ``numbered``: (publisher's sequence number, message) pairs."""
         messages = []
-        self.node.create_subscription(msg_type, topic, messages.append,
+        callback = messages.append if not numbered else \
+            (lambda msg, info: messages.append((info['publication_sequence_number'], msg)))
+        self.node.create_subscription(msg_type, topic, callback,
                                       QoSProfile(depth=10000,
                                                  reliability=ReliabilityPolicy.RELIABLE))
         return messages

@@ -3,8 +3,10 @@
 One run for the module: disk_sim driven by a short cmd_vel stream, a recorder of
 odom, joint_states and cmd_vel beside a probe that sees the same messages live, and
 a second recorder killed with SIGKILL. The recording must hold every message seen
-live, in order, equal (read back as ROS messages, and decoded independently from the
-schema the file carries, as Foxglove does); it must follow the MCAP ROS 2 profile; a
+live under its publisher's sequence number, in order, equal (read back as ROS
+messages, and decoded independently from the schema the file carries, as Foxglove
+does), except one the recorder counted as lost (a reliable KEEP_LAST publisher drops
+what a busy reader has not taken); it must follow the MCAP ROS 2 profile; a
 truncated file must give one line, not a traceback.
 """
 
@@ -32,7 +34,9 @@ TYPES = {f'{NS}/odom': 'nav_msgs/msg/Odometry', f'{NS}/joint_states': 'sensor_ms
 
 @pytest.fixture(scope='module')
 def run(tmp_path_factory):
-    """(recording, {topic: messages seen live}, killed recorder's file, recorder output)."""
+    """(recording, {topic: messages seen live}, killed recorder's file, recorder output,
+    messages the recorder reported lost); odometry and joints seen live as (publisher's
+    sequence number, message)."""
     import rclpy
     folder = tmp_path_factory.mktemp('recordings')
     output, killed = folder / 'run.mcap', folder / 'killed.mcap'
@@ -44,8 +48,9 @@ def run(tmp_path_factory):
     recorders = [NodeProcess('recorder', '-r', f'__ns:={NS}', '-p', topics,
                              '-p', f'output:={path}') for path in (output, killed)]
     try:
-        boxes = {topic: probe.listen(cls, topic) for topic, cls in TOPICS.items()
-                 if cls is not Twist}
+        boxes = {topic: probe.record(cls, topic, numbered=True)
+                 for topic, cls in TOPICS.items() if cls is not Twist}
+        probe.listen(Odometry, f'{NS}/odom')  # for waiting
         diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
         pub = probe.publisher(Twist, f'{NS}/cmd_vel')
         probe.wait_for(lambda: pub.get_subscription_count() >= 3, 20.0,
@@ -69,7 +74,10 @@ def run(tmp_path_factory):
             pub.publish(msg)
             sent.append(msg)
             probe.wait_messages(f'{NS}/odom', 3)
-        probe.wait_messages(f'{NS}/odom', 2)
+        ends = {topic: len(box) for topic, box in boxes.items()}
+        # the window closes ten periods before the simulator stops: what a publisher sends
+        # just before it goes may reach one reader and not another
+        probe.wait_messages(f'{NS}/odom', 10)
         assert sim.stop() == 0, sim.output()
         # the last messages have reached the recorder once its count stands still over two
         # of its reports made after the simulator stopped
@@ -81,9 +89,9 @@ def run(tmp_path_factory):
         recorders[1].stop()
         code = recorders[0].stop()
         assert code == 0, recorders[0].output()
-        live = {topic: box[marks[topic]:] for topic, box in boxes.items()}
-        live[f'{NS}/cmd_vel'] = sent
-        yield output, live, killed, recorders[0].output()
+        lost = int(diagnostics_of(diagnostics, f'{NS}/recorder')['messages_lost'])
+        live = {topic: box[marks[topic]:ends[topic]] for topic, box in boxes.items()}
+        yield output, live, killed, recorders[0].output(), lost, sent
     finally:
         for process in [sim, *recorders]:
             if process.running():
@@ -106,20 +114,24 @@ def recorded(path):
 
 
 def test_every_message_seen_live_is_recorded_in_order_and_equal(run):
-    output, live, _, log = run
+    output, live, _, log, lost, sent = run
     by_topic = recorded(output)
+    gaps = 0
     for topic, seen in live.items():
-        messages = [item.message for item in by_topic[topic]]
         assert len(seen) >= 30, (topic, len(seen))
-        # every message seen live is in the recording, in order: a subsequence (the
-        # recorder may hold one the probe had not yet taken when the window closed)
-        remaining = iter(messages)
-        missing = [m for m in seen if not any(m == r for r in remaining)]
-        assert not missing, (topic, len(missing), len(seen))
+        numbers = [item.sequence for item in by_topic[topic]]
+        assert numbers == sorted(set(numbers)), topic  # one publisher, in its order
+        gaps += sum(b - a - 1 for a, b in zip(numbers, numbers[1:]))
+        in_file = {item.sequence: item.message for item in by_topic[topic]}
+        assert [m for n, m in seen if n in in_file and in_file[n] != m] == [], topic
+        # a message seen live and not recorded lies in a gap of the file's numbers
+        missing = [n for n, _ in seen if n not in in_file]
+        assert all(numbers[0] < n < numbers[-1] for n in missing), (topic, missing)
         assert {item.type_name for item in by_topic[topic]} == {TYPES[topic]}
         log_times = [item.log_time for item in by_topic[topic]]
         assert log_times == sorted(log_times)
-    assert [item.message for item in by_topic[f'{NS}/cmd_vel']] == live[f'{NS}/cmd_vel']
+    assert lost == gaps  # every gap in the file was reported as lost, and only those
+    assert [item.message for item in by_topic[f'{NS}/cmd_vel']] == sent
     stamps = [recording_stamp(item.message) for item in by_topic[f'{NS}/odom']]
     assert stamps == sorted(stamps) and stamps[-1] > stamps[0]
     total = sum(len(items) for items in by_topic.values())
@@ -186,7 +198,7 @@ def test_plot_series_are_the_recorded_odometry_and_joints(run):
 
 
 def test_a_truncated_file_gives_one_line_not_a_traceback(run, tmp_path):
-    output, _, killed, _ = run
+    output, _, killed, *_ = run
     data = output.read_bytes()
     cut = tmp_path / 'cut.mcap'
     cut.write_bytes(data[:len(data) // 2])
@@ -219,6 +231,8 @@ def test_bad_recorder_parameters_exit_2_with_a_reason(args, name):
 def test_given_types_are_recorded_before_any_publisher_exists(ros_context, probe, tmp_path):
     from rclpy.parameter import Parameter
     from std_msgs.msg import String
+    from rclpy.serialization import serialize_message
+    from nh_sim.nodes import recorder_node
     from nh_sim.nodes.recorder_node import RecorderNode
     output = tmp_path / 'given.mcap'
     recorder = RecorderNode('given_recorder', context=ros_context, parameter_overrides=[
@@ -232,10 +246,19 @@ def test_given_types_are_recorded_before_any_publisher_exists(ros_context, probe
         for msg in sent:
             pub.publish(msg)
         probe.wait_for(lambda: recorder._writer.message_count == 5, 10.0, 'five recorded')
+        # what the middleware says of later messages: the publisher's 9th (6-8 lost), a
+        # restarted publisher's first (no loss), a number the middleware does not give
+        later = [(9, 'ninth'), (1, 'restarted'), (recorder_node.SEQUENCE_UNSUPPORTED, 'none')]
+        for number, text in later:
+            recorder._record('/test_recorder_given', serialize_message(String(
+                data=text)), {'publication_sequence_number': number, 'source_timestamp': 0})
+        assert recorder.messages_lost == 3
     finally:
         probe.executor.remove_node(recorder)
         recorder.destroy_node()  # closes the file
-    assert [item.message for item in recording.read(output)] == sent
+    items = list(recording.read(output))
+    assert [item.message for item in items] == sent + [String(data=t) for _, t in later]
+    assert [item.sequence for item in items] == [1, 2, 3, 4, 5, 9, 1, 8]  # 8: the file's 8th
 
 
 def test_a_type_not_installed_is_read_through_the_files_schema(tmp_path):

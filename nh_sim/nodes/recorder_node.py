@@ -29,6 +29,7 @@ from nh_sim.nodes.parameters import ParameterError, Spec, declare
 DISCOVERY_PERIOD = 0.1        # s (wall time) between looks at the graph for missing topics
 MISSING_WARNING_AFTER = 5.0   # s (wall time)
 DEPTH = 100                   # the recorder's subscription queue
+SEQUENCE_UNSUPPORTED = 2 ** 64 - 1  # RMW_MESSAGE_INFO_SEQUENCE_NUMBER_UNSUPPORTED
 DIAGNOSTICS_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 
 SPECS = [
@@ -87,6 +88,9 @@ class RecorderNode(GuardedNode):
         self._started = time.monotonic()
         self._warned_missing = False
         self._recorded = {}
+        self._channels: dict[str, int] = {}
+        self._last_sequence: dict[str, int] = {}
+        self.messages_lost = 0
         self._discovery_timer = self.create_steady_timer(DISCOVERY_PERIOD, self._discover)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       DIAGNOSTICS_QOS)
@@ -112,9 +116,10 @@ class RecorderNode(GuardedNode):
             except recording.RecordingError as error:
                 self.get_logger().error(f'not recording {topic}: {error}')
                 continue
+            self._channels[topic] = channel
             self._recorded[topic] = self.create_subscription(
                 recording.message_class(type_name), topic,
-                lambda data, info, channel=channel: self._record(channel, data, info),
+                lambda data, info, topic=topic: self._record(topic, data, info),
                 subscription_qos(offered), raw=True)
             self.get_logger().info(f'recording {topic} ({type_name})')
         if not self._missing:
@@ -124,9 +129,23 @@ class RecorderNode(GuardedNode):
             self._warned_missing = True
             self.get_logger().warning(f'no publisher yet on {self._missing}; still looking')
 
-    def _record(self, channel: int, data: bytes, info: dict) -> None:
+    def _record(self, topic: str, data: bytes, info: dict) -> None:
         log_time = self.get_clock().now().nanoseconds
-        self._writer.write(channel, data, log_time, info.get('source_timestamp', log_time))
+        sequence = info.get('publication_sequence_number', SEQUENCE_UNSUPPORTED)
+        if sequence == SEQUENCE_UNSUPPORTED:
+            sequence = None
+        else:
+            self._count_lost(topic, sequence)
+        self._writer.write(self._channels[topic], data, log_time, info.get('source_timestamp', log_time),
+                           sequence)
+
+    def _count_lost(self, topic: str, sequence: int) -> None:
+        """Add the messages skipped before ``sequence`` on ``topic`` to the lost ones,
+        when one publisher numbers the topic (several interleave their numbers)."""
+        last = self._last_sequence.get(topic)
+        self._last_sequence[topic] = sequence
+        if last is not None and sequence > last + 1 and self.count_publishers(topic) == 1:
+            self.messages_lost += sequence - last - 1
 
     def _publish_diagnostics(self) -> None:
         status = DiagnosticStatus(
@@ -135,6 +154,7 @@ class RecorderNode(GuardedNode):
             message=f'waiting for {self._missing}' if self._missing else 'recording')
         values = {'output': str(self._writer.path),
                   'messages': str(self._writer.message_count),
+                  'messages_lost': str(self.messages_lost),
                   'topics': ' '.join(self._recorded),
                   'callback_exceptions': str(self.callback_exception_count)}
         stamp = self.get_clock().now().to_msg()
