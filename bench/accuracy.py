@@ -25,7 +25,7 @@ from shipped import HORIZON, SIMULATORS, published, reference, shipped_simulatio
 
 TOLERANCES = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)  # rtol = atol
 REPEATS = 3
-SLOW = {'rattleback_sim': (1e-6, 1e-7, 1e-8)}  # a tolerance's run takes up to a minute
+SLOW = {}  # the simulators whose runs take long: only some tolerances (none since issue 18)
 NOT_ONE_MODEL = ('fleet_sim', 'declared_sim')
 
 

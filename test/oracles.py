@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from nh_sim import rotations
 from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.mechanics.systems import KNIFE_EDGE
 from nh_sim.models.base import (AttitudeState, Model, Outputs, PhysicalParameter, cos,
@@ -18,6 +19,7 @@ from nh_sim.models.base import (AttitudeState, Model, Outputs, PhysicalParameter
 from nh_sim.models.base import cos as cosine
 from nh_sim.models.base import sin as sine
 from nh_sim.models.declared import declared_parameters
+from nh_sim.models.rattleback import ParaboloidRattleback, Rattleback
 
 MIN_JOINT_ARM_FRACTION = 0.05
 FALL_TILT = math.pi / 2 - 0.02
@@ -593,3 +595,86 @@ class HandSatelliteRotor(AttitudeState, Model):
                        linear_velocity=(0.0, 0.0, 0.0),
                        angular_velocity=(float(x[4]), float(x[5]), float(x[6])),
                        joint_positions=(float(x[7]),), joint_velocities=(float(x[8]),))
+
+
+def _cross(a, b):
+    return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]))
+
+
+class HandRattleback(AttitudeState, Model):
+    """The rattleback on an ellipsoid as it was written by hand (§1.12): the balance of
+    angular momentum about the contact point (Kane and Levinson 1982),
+
+        [I + m(|r|² 𝟙 − r rᵀ)] ω' = −ω × Iω + m r × (r' × ω + ω × (r × ω) + g γ),
+
+    r' = (∂r/∂γ)(γ × ω), γ the vertical in the body frame, (x', y') the horizontal part
+    of q (r × ω) q*."""
+
+    name = 'rattleback'
+    parameters = Rattleback.parameters
+    state_names = Rattleback.state_names
+    inertia_matrix = Rattleback.inertia_matrix
+    vertical = staticmethod(Rattleback.vertical)
+
+    def contact(self, gamma):
+        """(r, ∂r/∂γ): r = (0, 0, h) − G γ/√(γᵀ G γ), G = diag(a², b², c²)."""
+        g = np.array(self.semi_axes) ** 2
+        g_gamma = g * gamma
+        s = math.sqrt(gamma @ g_gamma)
+        r = -g_gamma / s
+        r[2] += self.com_offset
+        return r, -np.diag(g) / s + np.outer(g_gamma, g_gamma) / s**3
+
+    def angular_acceleration(self, x) -> np.ndarray:
+        omega = np.asarray(x[4:7], dtype=float)
+        gamma = self.vertical(x[:4])
+        r, dr = self.contact(gamma)
+        r_dot = dr @ _cross(gamma, omega)
+        inertia, m = self.inertia_matrix, self.mass
+        matrix = inertia + m * ((r @ r) * np.eye(3) - np.outer(r, r))
+        force = _cross(r_dot, omega) + _cross(omega, _cross(r, omega)) + self.gravity * gamma
+        return np.linalg.solve(matrix, -_cross(omega, inertia @ omega) + m * _cross(r, force))
+
+    def centre_velocity(self, x) -> np.ndarray:
+        r, _ = self.contact(self.vertical(x[:4]))
+        return _cross(r, np.asarray(x[4:7], dtype=float))
+
+    def rates(self, x, u):
+        qw, qx, qy, qz, w1, w2, w3 = (float(v) for v in x[:7])
+        rotation = np.array([rotations.rotate((qw, qx, qy, qz), axis) for axis in np.eye(3)]).T
+        velocity = rotation @ self.centre_velocity(x)
+        w_dot = self.angular_acceleration(x)
+        return (0.5 * (-qx * w1 - qy * w2 - qz * w3),
+                0.5 * (qw * w1 + qy * w3 - qz * w2),
+                0.5 * (qw * w2 + qz * w1 - qx * w3),
+                0.5 * (qw * w3 + qx * w2 - qy * w1),
+                float(w_dot[0]), float(w_dot[1]), float(w_dot[2]),
+                float(velocity[0]), float(velocity[1]))
+
+    def height(self, x) -> float:
+        gamma = self.vertical(x[:4])
+        return float(-gamma @ self.contact(gamma)[0])
+
+    def energy(self, x) -> float:
+        omega = np.asarray(x[4:7], dtype=float)
+        v = self.centre_velocity(x)
+        return float(0.5 * omega @ self.inertia_matrix @ omega + 0.5 * self.mass * v @ v
+                     + self.mass * self.gravity * self.height(x))
+
+
+class HandParaboloidRattleback(HandRattleback):
+    """The rattleback on the paraboloid z = −d + ½(κ1 x² + κ2 y²), by hand."""
+
+    name = 'rattleback_paraboloid'
+    parameters = ParaboloidRattleback.parameters
+
+    def contact(self, gamma):
+        """(r, ∂r/∂γ) at the point where the outward normal (κ1 x, κ2 y, −1) is along −γ."""
+        k1, k2 = self.curvatures
+        g1, g2, g3 = gamma
+        x, y = -g1 / (k1 * g3), -g2 / (k2 * g3)
+        dx = np.array((-1.0 / (k1 * g3), 0.0, g1 / (k1 * g3 * g3)))
+        dy = np.array((0.0, -1.0 / (k2 * g3), g2 / (k2 * g3 * g3)))
+        r = np.array((x, y, -self.vertex_depth + 0.5 * (k1 * x * x + k2 * y * y)))
+        return r, np.array((dx, dy, k1 * x * dx + k2 * y * dy))

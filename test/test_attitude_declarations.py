@@ -146,7 +146,45 @@ def test_the_ball_in_the_plate_frame_equals_the_inertial_ball():
             ball.conserved(np.array(state))['plate_frame_energy'], rel=1e-12, abs=1e-14)
 
 
+def test_a_kept_definition_gives_the_equations_written_out():
+    """The heavy top with its height kept whole (a function of R's entries, differentiated
+    by the chain rule and written out in the end) and written in place."""
+    import dataclasses
+    top = body(potential='mgl*R_33', top=True)
+    kept = dataclasses.replace(top, potential='mgl*lever', definitions=(('lever', 'R_33'),),
+                               kept=('lever',), reported=('lever',))
+    inline, whole = derive(top), derive(kept)
+    assert not any(e.has(sp.Function, sp.Derivative) for e in whole.rates)
+    a, b = numeric(inline, inline.rates), numeric(whole, whole.rates)
+    lever = numeric(whole, whole.reported)
+    for _ in range(50):
+        q = quaternion()
+        x, p = [*q, *RNG.normal(size=3)], RNG.uniform(0.5, 2, 4)
+        assert np.allclose(a(x, [], p), b(x, [], p), rtol=1e-12, atol=1e-12)
+        assert lever(x, [], p)[0] == pytest.approx(matrix(q)[2, 2], abs=1e-12)
+
+
+def test_the_orthogonality_of_r_leaves_only_what_the_vertical_needs():
+    """R's first two rows go from an expression invariant under turns about the vertical
+    (R → R_z R); what is left equals it on SO(3)."""
+    from nh_sim.mechanics.derive_attitude import on_rotations
+    entries = sp.symbols('R_11 R_12 R_13 R_21 R_22 R_23 R_31 R_32 R_33', real=True)
+    R = sp.Matrix(3, 3, entries)
+    v = sp.Matrix(sp.symbols('v1:4', real=True))
+    invariant = ((R * v)[0]**2 + (R * v)[1]**2 + sp.Function('f')(entries[6]) * R[0, 0]**2
+                 + sp.Function('f')(entries[6]) * R[1, 0]**2)
+    reduced = on_rotations(invariant, entries)
+    assert not reduced.has(*entries[:6])
+    value = sp.lambdify([entries, v], [invariant, reduced.replace(
+        sp.Function('f'), sp.cos)], modules=[{'f': np.cos}, 'numpy'])
+    for _ in range(20):
+        a, b = value(matrix(quaternion()).ravel(), RNG.normal(size=3))
+        assert a == pytest.approx(b, rel=1e-12, abs=1e-12)
+
+
 @pytest.mark.parametrize('changes, words', [
+    (dict(kept=('lever',)), 'not definitions'),
+    (dict(definitions=(('lever', 'Omega1*R_33'),), kept=('lever',)), 'kept definition'),
     (dict(speeds=(('Omega1', 'Omega1 + 1'), ('Omega2', 'Omega2'), ('Omega3', 'Omega3'))),
      'linear'),
     (dict(kinetic='J1*Omega1**3'), 'degree at most 2'),

@@ -23,6 +23,7 @@ from nh_sim.mechanics.declaration import Declaration, Parameter
 from nh_sim.mechanics.derive import derive
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, SatelliteRotor,
                            UnicycleRotor, VerticalDisk)
+from nh_sim.models.rattleback import ParaboloidRattleback, Rattleback
 
 TOLERANCE = 1e-12
 PARAMETER_SETS, STATES_PER_SET = 50, 20  # 1000 states per model
@@ -89,6 +90,29 @@ def satellite_case(rng):
     return params, state
 
 
+def rattleback_case(paraboloid):
+    """A body of random inertia and surface, tilted up to 0.6 rad (the paraboloid has no
+    contact point near 90 degrees), random rates and position."""
+    from scipy.spatial.transform import Rotation
+
+    def case(rng):
+        a, b = rng.uniform(1e-4, 2e-3, 2)
+        params = dict(inertia_per_mass=(a, b, 0.9 * (a + b)), mass=rng.uniform(0.2, 3),
+                      product_per_mass=rng.uniform(-5e-5, 5e-5), gravity=rng.uniform(0, 20))
+        params |= dict(curvatures=tuple(rng.uniform(0.3, 30, 2)),
+                       vertex_depth=rng.uniform(0.001, 0.05)) if paraboloid else dict(
+            semi_axes=tuple(rng.uniform(0.02, 0.3, 3)), com_offset=rng.uniform(-0.01, 0.01))
+
+        def state():
+            axis = np.array([*rng.normal(size=2), 0.0])
+            attitude = Rotation.from_rotvec(rng.uniform(0, 0.6) * axis / np.linalg.norm(axis)) \
+                * Rotation.from_euler('z', rng.uniform(-np.pi, np.pi))
+            return np.concatenate([np.roll(attitude.as_quat(), 1), rng.normal(0, 3, 3),
+                                   rng.normal(size=2)])
+        return params, state
+    return case
+
+
 CASES = {
     'disk': (VerticalDisk, oracles.HandVerticalDisk, disk_case),
     'sleigh': (ChaplyginSleigh, oracles.HandChaplyginSleigh, sleigh_case),
@@ -96,7 +120,17 @@ CASES = {
     'roller_racer': (RollerRacer, oracles.HandRollerRacer, racer_case),
     'unicycle_rotor': (UnicycleRotor, oracles.HandUnicycleRotor, unicycle_case),
     'satellite': (SatelliteRotor, oracles.HandSatelliteRotor, satellite_case),
+    'rattleback': (Rattleback, oracles.HandRattleback, rattleback_case(False)),
+    'rattleback_paraboloid': (ParaboloidRattleback, oracles.HandParaboloidRattleback,
+                              rattleback_case(True)),
 }
+ATTITUDE_CASES = {'satellite', 'rattleback', 'rattleback_paraboloid'}  # no linearisation
+# The rattleback's ω' solves a 3×3 system (condition number up to 760 at these samples):
+# its error is measured against the solution's size, max(1, |ω'|∞), not entry by entry.
+SOLVED = {'rattleback': slice(4, 7), 'rattleback_paraboloid': slice(4, 7)}
+# dt (s) of the step comparisons: the random rattlebacks are stiff (|∂f/∂x| up to 3e4 /s),
+# and at dt |∂f/∂x| ≫ 1 a step amplifies the rounding of its stages by (1 + dt |∂f/∂x|)^4
+STEP = {'rattleback': 1e-5, 'rattleback_paraboloid': 1e-5}
 
 
 def samples(name, seed=0):
@@ -111,16 +145,21 @@ def samples(name, seed=0):
 
 
 class Worst:
-    """The largest scaled difference seen, |a − b| / max(1, |b|)."""
+    """The largest scaled difference seen, |a − b| / max(1, |b|); the entries of
+    ``solved`` (a slice) scaled together, by max(1, |b[solved]|∞)."""
 
-    def __init__(self):
+    def __init__(self, solved=None):
         self.error = 0.0
+        self.solved = solved
 
     def __call__(self, a, b):
         a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
         assert a.shape == b.shape
         if a.size:
-            self.error = max(self.error, float(np.max(np.abs(a - b) / np.maximum(1, np.abs(b)))))
+            scale = np.maximum(1, np.abs(b))
+            if self.solved is not None and a.ndim == 1:
+                scale[self.solved] = max(1.0, float(np.max(np.abs(b[self.solved]))))
+            self.error = max(self.error, float(np.max(np.abs(a - b) / scale)))
 
 
 def report(what, worst):
@@ -137,13 +176,14 @@ def test_generated_modules_match_their_declarations():
 
 @pytest.mark.parametrize('name', sorted(CASES))
 def test_dynamic_rates_energy_and_rk4_step_agree_with_the_hand_written(name):
-    rates, energies, steps = Worst(), Worst(), Worst()
+    rates, energies, steps = Worst(SOLVED.get(name)), Worst(), Worst(SOLVED.get(name))
+    dt = STEP.get(name, 1e-3)
     for generated, hand, x, u in samples(name):
         rates(generated.rates(x, u), hand.rates(x, u))
         energies(generated.energy(x), hand.energy(x))
-        step = generated.stepper('dynamic', 1e-3)
+        step = generated.stepper('dynamic', dt)
         steps(step(0.0, x.tolist(), u.tolist()),
-              rk4_step_floats(lambda t, y, v: hand.rates(y, v), 0.0, x.tolist(), u.tolist(), 1e-3))
+              rk4_step_floats(lambda t, y, v: hand.rates(y, v), 0.0, x.tolist(), u.tolist(), dt))
     report(f'{name} rates', rates)
     report(f'{name} energy', energies)
     report(f'{name} rk4 step', steps)
@@ -153,12 +193,13 @@ def test_dynamic_rates_energy_and_rk4_step_agree_with_the_hand_written(name):
 def test_fused_dopri5_pair_agrees_with_the_generic_pair_on_the_hand_written_rates(name):
     """The generated pair (stages inline) against nh_sim.integrators' generic one over the
     hand-written rates: new state, last stage (FSAL) and the error norm."""
-    states, last, norms = Worst(), Worst(), Worst()
+    states, last, norms = Worst(SOLVED.get(name)), Worst(SOLVED.get(name)), Worst()
+    h = 10 * STEP.get(name, 1e-3)
     for generated, hand, x, u in list(samples(name, seed=5))[:200]:
         fused = generated.pair('dynamic', 1e-6, 1e-6)
         generic = dopri5_pair_floats(lambda t, y, v: hand.rates(y, v), 1e-6, 1e-6)
         k1 = list(generated.rates(x, u))
-        (a, ka, ea), (b, kb, eb) = (pair(0.0, x.tolist(), u.tolist(), 0.01, k1)
+        (a, ka, ea), (b, kb, eb) = (pair(0.0, x.tolist(), u.tolist(), h, k1)
                                     for pair in (fused, generic))
         states(a, b)
         last(ka, kb)
@@ -223,7 +264,7 @@ def test_cart_pendulum_constants_come_from_the_declaration():
     report('cart-pendulum (alpha, beta, gamma, D)', worst)
 
 
-@pytest.mark.parametrize('name', sorted(set(CASES) - {'satellite'}))  # not generated for it
+@pytest.mark.parametrize('name', sorted(set(CASES) - ATTITUDE_CASES))  # not generated for them
 def test_linearisation_is_the_jacobian_of_the_rates(name):
     for generated, _, x, u in list(samples(name, seed=4))[:20]:
         jx, ju = generated.linearisation(x, u)

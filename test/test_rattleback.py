@@ -57,8 +57,7 @@ def random_model(rng, model_class):
 
 def contact_in_space(model, q):
     """ρ = q r q*: G to the contact point in the space frame (the model's r)."""
-    rot = matrix(q)
-    return rot @ model.contact(rot[2])[0]  # γ = third row of the rotation
+    return matrix(q) @ model.contact_point([*q[:4], 0.0, 0.0, 0.0, 0.0, 0.0])
 
 
 def newton_euler_rates(model, x, eps=1e-6):
@@ -123,14 +122,13 @@ def test_the_contact_point_is_on_the_surface_with_the_normal_down(model_class):
     rng = np.random.default_rng(5)
     for _ in range(50):
         model = random_model(rng, model_class)
-        gamma = matrix(random_state(rng))[2]
-        r, jacobian = model.contact(gamma)
+        x = random_state(rng)
+        r, gamma = model.contact_point(x), matrix(x)[2]
         level, gradient = on_surface(model, r)
         assert level == pytest.approx(0.0, abs=1e-12)
         assert gradient / np.linalg.norm(gradient) == pytest.approx(-gamma, abs=1e-12)
-        step = 1e-6 * rng.normal(size=3)
-        difference = model.contact(gamma + step)[0] - model.contact(gamma - step)[0]
-        assert difference / 2 == pytest.approx(jacobian @ step, rel=1e-6, abs=1e-15)
+        assert model.height(x) == pytest.approx(-gamma @ r, abs=1e-15)
+        assert model.centre_velocity(x) == pytest.approx(np.cross(r, x[4:7]), abs=1e-14)
 
 
 def test_the_defaults_are_the_kane_levinson_body_and_the_paraboloid_osculates_it():
@@ -138,9 +136,15 @@ def test_the_defaults_are_the_kane_levinson_body_and_the_paraboloid_osculates_it
     assert ellipsoid.semi_axes == (0.2, 0.03, 0.02) and ellipsoid.com_offset == 0.01
     assert ellipsoid.inertia_per_mass == (2e-4, 16e-4, 17e-4)
     assert ellipsoid.product_per_mass == -0.2e-4
-    up = np.array([0.0, 0.0, 1.0])
-    for a, b in zip(ellipsoid.contact(up), paraboloid.contact(up)):
-        assert a == pytest.approx(b, abs=1e-15)
+    upright = spinning(0.0, 0.0)
+    assert ellipsoid.contact_point(upright) == pytest.approx(paraboloid.contact_point(upright),
+                                                             abs=1e-15)
+    # the same contact point and curvatures at the bottom: the same equations upright
+    rng = np.random.default_rng(2)
+    for _ in range(5):
+        upright[4:7] = rng.normal(0, 3, 3)
+        assert ellipsoid.rates(upright, []) == pytest.approx(paraboloid.rates(upright, []),
+                                                             rel=1e-12, abs=1e-12)
     assert ellipsoid.height(spinning(0.0, 0.0)) == pytest.approx(0.01)
 
 

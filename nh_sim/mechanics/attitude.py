@@ -78,6 +78,13 @@ class AttitudeDeclaration(Declaration):
     attitudes: tuple[Attitude, ...] = ()
     order: tuple[str, ...] = ()  # the state's names in another order (default: as above)
     timed: bool = False  # the expressions may use t; the state ends with t (t' = 1)
+    # definitions of the configuration kept whole through the derivation (functions of
+    # the symbols they use, differentiated by the chain rule) and written out only in
+    # the end: a contact point of the attitude, whose derivatives written out would swell
+    kept: tuple[str, ...] = ()
+    # definitions the generated module evaluates at a state (its closure ``reported``):
+    # what a model publishes besides the state (a contact point, a height)
+    reported: tuple[str, ...] = ()
 
     @property
     def velocities(self) -> tuple[str, ...]:

@@ -132,10 +132,13 @@ class Equations:
         return rates.jacobian(self.state), inputs
 
 
-def parser(declaration: Declaration, extra=()):
+def parser(declaration: Declaration, extra=(), kept=None):
     """parse(text, what) -> expression over the declaration's names and ``extra`` ones,
     read by :mod:`nh_sim.mechanics.expressions` (no text reaches sympy's parser);
-    :class:`~nh_sim.mechanics.expressions.ExpressionError` names what is refused."""
+    :class:`~nh_sim.mechanics.expressions.ExpressionError` names what is refused.
+    The definitions named in the declaration's ``kept`` stand for functions of their
+    arguments (the symbols they use, but the parameters): ``kept`` (a dict) receives
+    each applied function with its expression, for :func:`written_out`."""
     known = {}
     for text in (*declaration.coordinates, *declaration.velocities,
                  *(p.symbol for p in declaration.parameters),
@@ -150,9 +153,34 @@ def parser(declaration: Declaration, extra=()):
         except expressions.ExpressionError as error:
             raise expressions.ExpressionError(f'{what}: {error}') from None
 
+    parameters = {known[p.symbol] for p in declaration.parameters}
+    kept = {} if kept is None else kept
     for name, text in declaration.definitions:
         names[name] = parse(text, f'definition {name}')
+        if name in getattr(declaration, 'kept', ()):
+            function = sp.Function(name)(*sorted(names[name].free_symbols - parameters,
+                                                 key=str))
+            kept[function] = names[name]
+            names[name] = function
     return parse, known
+
+
+def written_out(expression, kept: dict):
+    """``expression`` with the kept definitions of ``kept`` (:func:`parser`), their
+    applied functions and the derivatives the derivation took of them, written out:
+    the generated code's common-subexpression elimination then computes each once."""
+    expression = sp.sympify(expression)
+    for _ in range(2 * len(kept) + 1):  # a kept definition may use the earlier ones
+        derivatives = {d: sp.diff(kept[d.expr], *d.variables)
+                       for d in expression.atoms(sp.Derivative) if d.expr in kept}
+        if derivatives:  # first: their written-out forms may hold derivatives of others
+            expression = expression.xreplace(derivatives)
+            continue
+        functions = {f: kept[f] for f in expression.atoms(sp.Function) if f in kept}
+        if not functions:
+            return expression
+        expression = expression.xreplace(functions)
+    raise ValueError('kept definitions that use each other in a loop')
 
 
 def cleared(matrix: sp.Matrix, right: sp.Matrix, tidy):

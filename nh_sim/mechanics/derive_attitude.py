@@ -35,7 +35,7 @@ import functools
 import sympy as sp
 
 from nh_sim.mechanics.attitude import FRAMES, AttitudeDeclaration
-from nh_sim.mechanics.derive import Equations, parser, solve_symmetric
+from nh_sim.mechanics.derive import Equations, parser, solve_symmetric, written_out
 
 
 def _product(p, q):
@@ -70,6 +70,7 @@ class AttitudeEquations:
     kinetic_energy: object = 0   # T on the chart
     input_power: object = 0      # Σ u_i w_i on the chart
     constraint_power: object = 0  # F_c·v₀ − ∂L/∂t on the chart (module docstring)
+    reported: list = dataclasses.field(default_factory=list)  # the declaration's, on the chart
 
     @property
     def state(self) -> list:
@@ -88,6 +89,41 @@ class AttitudeEquations:
         chart = dict(zip(self.declaration.chart_names,
                          Equations.rates.fget(self) + [sp.Integer(1)] * len(self.clock)))
         return [chart[name] for name in self.declaration.state_names]
+
+
+@functools.lru_cache(maxsize=None)
+def _orthogonality(entries: tuple) -> sp.GroebnerBasis:
+    """A Gröbner basis of RᵀR = RRᵀ = 𝟙 in R's entries (row by row), lexicographic:
+    the normal form trades the first two rows for the third, so an expression that
+    depends on the attitude only through the vertical's components (a body rolling on
+    a horizontal plane) becomes one in those alone."""
+    matrix = sp.Matrix(3, 3, entries)
+    relations = [*(matrix.T * matrix - sp.eye(3)), *(matrix * matrix.T - sp.eye(3))]
+    return sp.groebner(list(dict.fromkeys(sp.expand(r) for r in relations if r != 0)),
+                       *entries, order='lex')
+
+
+def on_rotations(expression, entries: tuple):
+    """``expression`` reduced modulo R's orthogonality (:func:`_orthogonality`): equal to
+    it on SO(3), and without the sums of products of R's entries that are constants
+    there. Kept definitions (their applied functions, of R's entries, and the
+    derivatives taken of them) stand aside as coefficients; a non-polynomial expression
+    has its numerator and denominator reduced."""
+    expression = sp.sympify(expression)
+    if not expression.has(*entries):
+        return expression
+    aside = {a: sp.Dummy() for a in expression.atoms(sp.Derivative, sp.Function)
+             if a.has(*entries)}
+    numerator, denominator = sp.fraction(sp.together(expression.xreplace(aside)))
+    basis = _orthogonality(entries)
+
+    def reduced(part):
+        if not part.has(*entries) or not part.is_polynomial(*entries):
+            return part
+        return sp.reduced(sp.expand(part), basis.exprs, *entries, order='lex')[1]
+
+    back = {dummy: atom for atom, dummy in aside.items()}
+    return (reduced(numerator) / reduced(denominator)).xreplace(back)
 
 
 def _rows(expressions, variables, what, name, affine_allowed):
@@ -113,11 +149,17 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
         if attitude.frame not in FRAMES:
             raise ValueError(f'{name}: an attitude\'s frame is one of {FRAMES}')
     definitions = tuple(d for a in declaration.attitudes for d in a.definitions())
+    kept = {}
     parse, symbols = parser(
         dataclasses.replace(declaration, definitions=definitions + declaration.definitions),
         extra=declaration.quaternions + tuple(e for a in declaration.attitudes
                                               for e in a.entries)
-        + (('t',) if declaration.timed else ()))
+        + (('t',) if declaration.timed else ()), kept=kept)
+    names = {d for d, _ in declaration.definitions}
+    for what, listed in (('kept', declaration.kept), ('reported', declaration.reported)):
+        if not set(listed) <= names:
+            raise ValueError(f'{name}: {what} names {sorted(set(listed) - names)}, which are '
+                             'not definitions')
     ordinary = [symbols[c] for c in declaration.coordinates]
     quaternions = [[symbols[c] for c in a.quaternion] for a in declaration.attitudes]
     q = ordinary + [c for quaternion in quaternions for c in quaternion]
@@ -126,6 +168,10 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
     parameters = [symbols[p.symbol] for p in declaration.parameters]
     inputs = [symbols[f'u_{i}'] for i in declaration.input_names]
     n, at_rest = len(v), {velocity: 0 for velocity in v}
+    for function in kept:
+        if function.has(*v, *speeds):
+            raise ValueError(f'{name}: a kept definition ({function.func}) must not depend on '
+                             'the velocities')
 
     kinetic = sp.expand(parse(declaration.kinetic, 'the kinetic energy'))
     potential = parse(declaration.potential, 'the potential energy')
@@ -198,8 +244,15 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
     transport = sp.Matrix([sum((chart_values[v[j]] * along(entry, j) for j in range(n)),
                                sp.Integer(0)) + sum((sp.diff(entry, c) for c in clock),
                                                     sp.Integer(0)) for entry in chart_momentum])
-    reduced_mass = (basis.T * mass * basis).applyfunc(sp.expand)
-    reduced_force = basis.T * (force - transport)
+    all_entries = [tuple(symbols[e] for e in a.entries) for a in declaration.attitudes]
+
+    def orthogonal(expression):
+        for entries in all_entries:
+            expression = on_rotations(expression, entries)
+        return expression
+
+    reduced_mass = (basis.T * mass * basis).applyfunc(orthogonal)
+    reduced_force = (basis.T * (force - transport)).applyfunc(orthogonal)
     accelerations = solve_symmetric(reduced_mass, reduced_force, lambda e: e)
 
     velocity = [chart_values[symbols[f'{c}_dot']] for c in declaration.coordinates]
@@ -217,14 +270,17 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
         (sp.diff(lagrangian, c) for c in clock), sp.Integer(0)).xreplace(chart_values)
 
     def of_quaternion(expressions):
-        return [sp.sympify(e).xreplace(on_quaternion) for e in expressions]
+        return [written_out(e, kept).xreplace(on_quaternion) for e in expressions]
 
-    velocity, accelerations, (energy, kinetic_energy, input_power, constraint_power) = (
-        of_quaternion(e) for e in (velocity, accelerations,
+    reported = [orthogonal(parse(r, f'reported {r}').xreplace(chart_values))
+                for r in declaration.reported]
+    velocity, accelerations, reported, (energy, kinetic_energy, input_power,
+                                        constraint_power) = (
+        of_quaternion(e) for e in (velocity, accelerations, reported,
                                    [energy, kinetic_energy, input_power, constraint_power]))
     reduced_mass, reduced_force = (sp.Matrix(m.shape[0], m.shape[1], of_quaternion(m))
                                    for m in (reduced_mass, reduced_force))
     return AttitudeEquations(declaration, q, v, speeds, parameters, inputs, mass, constraint,
                              affine, chart, on_chart, velocity, reduced_mass,
                              reduced_force, accelerations, energy, kinetic_energy,
-                             input_power, constraint_power)
+                             input_power, constraint_power, reported)

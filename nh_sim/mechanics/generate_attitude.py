@@ -2,7 +2,8 @@
 
 The same closures as the other declared systems where they mean the same thing: the
 rates (floats and batches), the fused RK4 step, the fused Dormand–Prince 5(4) pair
-(``dopri5_pair``) and the energy vᵀp − L. The discrete
+(``dopri5_pair``) and the energy vᵀp − L; the declaration's ``reported`` definitions
+(closure ``reported``). The discrete
 Lagrange–d'Alembert step, the kinematic mode and the terms in (q, q') are not
 generated: the velocities of an attitude are not the derivatives of its coordinates.
 """
@@ -33,4 +34,7 @@ class AttitudeModule(Module):
         self.eq = eq
         self.closure('energy', 'vᵀ ∂L/∂v − L = T₂ − T₀ + V on the chart.', [x], [eq.energy],
                      lambda o: o[0])
+        if eq.reported:
+            names = ', '.join(self.declaration.reported)
+            self.closure('reported', f'({names}) at the state.', [x], eq.reported, _tuple)
         return self._source(origin)

@@ -269,6 +269,87 @@ RIGID_BODY = AttitudeDeclaration(
     speeds=(('Omega1', 'Omega1'), ('Omega2', 'Omega2'), ('Omega3', 'Omega3')),
 )
 
+# The rattleback of Kane and Levinson (1982), "Realistic mathematical modeling of the
+# rattleback", Int. J. Non-Linear Mech. 17, 175–186 (also Garcia and Hubbard 1988, Table 1)
+RATTLEBACK_SEMI_AXES = (0.20, 0.03, 0.02)  # m
+RATTLEBACK_COM_OFFSET = 0.01  # m: G below the ellipsoid's centre
+RATTLEBACK_INERTIA_PER_MASS = (2e-4, 16e-4, 17e-4)  # m^2: A, B, C
+RATTLEBACK_PRODUCT_PER_MASS = -0.2e-4  # m^2: D
+
+
+def _rattleback(name: str, surface: str, geometry, contact) -> AttitudeDeclaration:
+    """The rattleback (§1.12) on a convex ``surface``: its ``geometry`` parameters and
+    the contact point r(γ) = (r1, r2, r3) (``contact``, body frame, from G) of the
+    point of the surface whose outward normal is −γ, γ = Rᵀ e₃ the upward vertical in
+    the body frame (the third row of R)."""
+    return AttitudeDeclaration(
+        name=name,
+        title=f'The rattleback on {surface} (Bloch §1.12): rolling without slipping',
+        coordinates=('x', 'y'),  # G on the plane; its height is the contact's (below)
+        attitudes=(Attitude(body=('omega_1', 'omega_2', 'omega_3'),
+                            spatial=('omega_x', 'omega_y', 'omega_z')),),
+        parameters=(
+            Parameter('mass', 'm', 1.0, 1e-6, 1e6, 'kg', 'mass'),
+            *(Parameter(f'inertia_per_mass{i}', s, v, 1e-12, 1e6, 'm^2',
+                        f'moment of inertia about G along the geometric axis {i}, per unit '
+                        'mass') for i, s, v in zip((1, 2, 3), 'ABC',
+                                                   RATTLEBACK_INERTIA_PER_MASS)),
+            Parameter('product_per_mass', 'D', RATTLEBACK_PRODUCT_PER_MASS, -1e6, 1e6, 'm^2',
+                      'the product of inertia I_12 / m in the a-b plane'),
+            Parameter('gravity', 'g', 9.81, 0.0, 1e3, 'm/s^2', 'gravitational acceleration'),
+            *geometry,
+        ),
+        definitions=(
+            ('gamma1', 'R_31'), ('gamma2', 'R_32'), ('gamma3', 'R_33'),
+            *contact,
+            # v_G = r × Ω (body frame): the material point at the contact is at rest
+            ('v1', 'r2*omega_3 - r3*omega_2'), ('v2', 'r3*omega_1 - r1*omega_3'),
+            ('v3', 'r1*omega_2 - r2*omega_1'),
+            # z_G = −γ·r, and its rate γ·(r × Ω) (γ' = γ × Ω; γ·∂r/∂γ = 0 on the surface)
+            ('height', '-(gamma1*r1 + gamma2*r2 + gamma3*r3)'),
+            ('climb', 'gamma1*v1 + gamma2*v2 + gamma3*v3'),
+        ),
+        kept=('r1', 'r2', 'r3'),
+        reported=('r1', 'r2', 'r3', 'height', 'v1', 'v2', 'v3'),
+        # L = ½ ωᵀ I ω + ½ m |v_G|² − m g z_G, I = m [[A, D, 0], [D, B, 0], [0, 0, C]]
+        kinetic='m/2*(x_dot**2 + y_dot**2 + climb**2)'
+                ' + m/2*(A*omega_1**2 + 2*D*omega_1*omega_2 + B*omega_2**2 + C*omega_3**2)',
+        potential='m*g*height',
+        # (rolling): the horizontal part of v_G = R (r × Ω); its vertical part is climb
+        constraints=('x_dot - (R_11*v1 + R_12*v2 + R_13*v3)',
+                     'y_dot - (R_21*v1 + R_22*v2 + R_23*v3)'),
+        speeds=(('omega_1', 'omega_1'), ('omega_2', 'omega_2'), ('omega_3', 'omega_3')),
+        order=('q_w', 'q_x', 'q_y', 'q_z', 'omega_1', 'omega_2', 'omega_3', 'x', 'y'),
+    )
+
+
+RATTLEBACK = _rattleback(
+    'rattleback', 'an ellipsoid',
+    geometry=(*(Parameter(f'semi_axis{i}', s, v, 1e-6, 1e3, 'm',
+                          f'semi-axis of the ellipsoid along the body axis {i}')
+                for i, s, v in zip((1, 2, 3), 'abc', RATTLEBACK_SEMI_AXES)),
+              Parameter('com_offset', 'h', RATTLEBACK_COM_OFFSET, -1e3, 1e3, 'm',
+                        'the ellipsoid centre lies h above the centre of mass')),
+    # r = (0, 0, h) − G γ/√(γᵀ G γ), G = diag(a², b², c²)
+    contact=(('support', 'sqrt(a**2*gamma1**2 + b**2*gamma2**2 + c**2*gamma3**2)'),
+             ('r1', '-a**2*gamma1/support'), ('r2', '-b**2*gamma2/support'),
+             ('r3', 'h - c**2*gamma3/support')))
+
+RATTLEBACK_PARABOLOID = _rattleback(
+    'rattleback_paraboloid', 'a paraboloid',
+    geometry=(*(Parameter(f'curvature{i}', s, RATTLEBACK_SEMI_AXES[2] / v**2, 1e-6, 1e6,
+                          '1/m', f'curvature of the surface at its vertex along the body '
+                          f'axis {i}') for i, s, v in zip((1, 2), ('kappa1', 'kappa2'),
+                                                          RATTLEBACK_SEMI_AXES)),
+              Parameter('vertex_depth', 'd', RATTLEBACK_SEMI_AXES[2] - RATTLEBACK_COM_OFFSET,
+                        0.0, 1e3, 'm', 'the vertex of the paraboloid lies d below the centre '
+                        'of mass')),
+    # z = −d + ½(κ1 x² + κ2 y²): the outward normal (κ1 x, κ2 y, −1) along −γ
+    contact=(('r1', '-gamma1/(kappa1*gamma3)'), ('r2', '-gamma2/(kappa2*gamma3)'),
+             ('r3', '-d + (kappa1*r1**2 + kappa2*r2**2)/2')))
+
+ALL += (RATTLEBACK, RATTLEBACK_PARABOLOID)
+
 TODA_SIZES = range(2, 9)  # the lattices with a generated module: particles = 2 … 8
 
 

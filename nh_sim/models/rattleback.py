@@ -24,22 +24,26 @@ the surface whose outward normal is −γ, γ the upward vertical in the body fr
 * a paraboloid z = −d + ½(κ1 x² + κ2 y²) (curvatures κ1, κ2 at its vertex, the
   vertex d below G): r = (−γ1/(κ1 γ3), −γ2/(κ2 γ3), −d + ½(κ1 r1² + κ2 r2²)).
 
-Eliminating the contact force F = m (v_G' − g) (Newton) from Euler's equation
-I ω' + ω × Iω = r × F and using the constraint, the Lagrange–d'Alembert equations
-(1.3.6) become the balance of angular momentum about the contact point (Kane and
-Levinson 1982; Garcia and Hubbard 1988), in the body frame:
+The equations are generated from the declarations ``RATTLEBACK`` and
+``RATTLEBACK_PARABOLOID`` (:mod:`nh_sim.mechanics.systems`): Hamel's equations on
+SO(3) with the horizontal rolling constraints, the height z_G(γ) eliminated, the
+contact point kept whole through the derivation and R's orthogonality used. They are
+the balance of angular momentum about the contact point (Kane and Levinson 1982;
+Garcia and Hubbard 1988), in the body frame,
 
     [I + m(|r|² 𝟙 − r rᵀ)] ω' = −ω × Iω + m r × (r' × ω + ω × (r × ω) + g γ),   (Euler)
 
-r' = (∂r/∂γ)(γ × ω). The energy E = ½ ωᵀ I ω + ½ m |r × ω|² − m g γ · r is conserved
-(Proposition 1.3.3, the constraint is ideal and there is no sliding). With the
-defaults a spin of −5 rad/s about the vertical reverses within about 4 s, +5 rad/s
-only after about 22 s (without dissipation both directions keep reversing).
+r' = (∂r/∂γ)(γ × ω), which test/oracles.py writes by hand (test/test_declared.py
+compares them at 1000 random states and parameter sets, test/test_rattleback.py
+against a Newton–Euler solve). The energy E = ½ ωᵀ I ω + ½ m |r × ω|² − m g γ · r is
+conserved (Proposition 1.3.3, the constraint is ideal and there is no sliding). With
+the defaults a spin of −5 rad/s about the vertical reverses within about 4 s,
++5 rad/s only after about 22 s (without dissipation both directions keep reversing).
 
 State ``[q_w, q_x, q_y, q_z, omega_1, omega_2, omega_3, x, y]``: the attitude
-quaternion q (body to space, renormalised after every step as the satellite's),
-the body angular velocity ω, and the horizontal position (x, y) of G, moved by
-(x', y') = horizontal part of q (r × ω) q*. The height of G is z_G.
+quaternion q (body to space, normalised after every step), the body angular velocity
+ω, and the horizontal position (x, y) of G, moved by (x', y') = horizontal part of
+q (r × ω) q*. The height of G is z_G.
 """
 
 from __future__ import annotations
@@ -49,43 +53,41 @@ import math
 import numpy as np
 
 from nh_sim import rotations
-from nh_sim.models.base import AttitudeState, Model, Outputs, PhysicalParameter
+from nh_sim.mechanics.systems import (RATTLEBACK, RATTLEBACK_COM_OFFSET,
+                                      RATTLEBACK_INERTIA_PER_MASS, RATTLEBACK_PARABOLOID,
+                                      RATTLEBACK_PRODUCT_PER_MASS, RATTLEBACK_SEMI_AXES)
+from nh_sim.models.attitude import AttitudeModel
+from nh_sim.models.base import Outputs, PhysicalParameter
+from nh_sim.models.generated import rattleback as ellipsoid_equations
+from nh_sim.models.generated import rattleback_paraboloid as paraboloid_equations
 
-# Kane and Levinson (1982), "Realistic mathematical modeling of the rattleback",
-# Int. J. Non-Linear Mech. 17, 175–186 (also Garcia and Hubbard 1988, Table 1)
-SEMI_AXES = (0.20, 0.03, 0.02)  # m
-COM_OFFSET = 0.01  # m: G below the ellipsoid's centre
-INERTIA_PER_MASS = (2e-4, 16e-4, 17e-4)  # m^2: A, B, C
-PRODUCT_PER_MASS = -0.2e-4  # m^2: D
 MINIMUM_COS_TILT = 0.05  # the paraboloid's contact point runs off to infinity as γ3 → 0
 
 
 def _common_parameters():
     return (
         PhysicalParameter('mass', 1.0, 1e-6, 1e6, 'm: mass (kg)'),
-        PhysicalParameter('inertia_per_mass', INERTIA_PER_MASS, 1e-12, 1e6,
+        PhysicalParameter('inertia_per_mass', RATTLEBACK_INERTIA_PER_MASS, 1e-12, 1e6,
                           '(A, B, C): moments of inertia about the centre of mass along '
                           'the geometric axes, per unit mass (m^2)'),
-        PhysicalParameter('product_per_mass', PRODUCT_PER_MASS, -1e6, 1e6,
+        PhysicalParameter('product_per_mass', RATTLEBACK_PRODUCT_PER_MASS, -1e6, 1e6,
                           'D: the product of inertia I_12 / m in the a-b plane (m^2)'),
         PhysicalParameter('gravity', 9.81, 0.0, 1e3, 'g (m/s^2)'),
     )
 
 
-def _cross(a, b):
-    return np.array((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                     a[0] * b[1] - a[1] * b[0]))
+def inertia_problem(values):
+    """Why (A, B, C, D) per mass is not the inertia of a body, or None."""
+    a, b, c = values['inertia_per_mass']
+    d = values['product_per_mass']
+    if not (a * b > d * d and a + b >= c * (1 - 1e-12) and a + c >= b * (1 - 1e-12)
+            and b + c >= a * (1 - 1e-12)):
+        return ('inertia_per_mass and product_per_mass must be the inertia of a body: '
+                'positive definite, each principal moment at most the sum of the others')
+    return None
 
 
-def _matrix(q):
-    """The rotation matrix of the unit quaternion q (body to space)."""
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
-class Rattleback(AttitudeState, Model):
+class Rattleback(AttitudeModel):
     """The rattleback on an ellipsoid; defaults: the set of Kane and Levinson (1982)."""
 
     # bench/accuracy.py: over the demo's 10 s, 8e-2 against RK4's 0.39 at 1 ms, in 0.56-0.92
@@ -95,20 +97,28 @@ class Rattleback(AttitudeState, Model):
 
     name = 'rattleback'
     shape = 'ellipsoid'
+    declaration = RATTLEBACK
+    generated = ellipsoid_equations
+    generated_functions = AttitudeModel.generated_functions + ('reported',)
     parameters = _common_parameters() + (
-        PhysicalParameter('semi_axes', SEMI_AXES, 1e-6, 1e3,
+        PhysicalParameter('semi_axes', RATTLEBACK_SEMI_AXES, 1e-6, 1e3,
                           '(a, b, c): semi-axes of the ellipsoid along the body axes (m)'),
-        PhysicalParameter('com_offset', COM_OFFSET, -1e3, 1e3,
+        PhysicalParameter('com_offset', RATTLEBACK_COM_OFFSET, -1e3, 1e3,
                           'h: the ellipsoid centre lies h above the centre of mass (m)'),
     )
-    state_names = ('q_w', 'q_x', 'q_y', 'q_z', 'omega_1', 'omega_2', 'omega_3', 'x', 'y')
+    state_names = RATTLEBACK.state_names
+    input_names = ()
 
     @classmethod
     def consistency_problem(cls, values):
         a, b, c = values['semi_axes']
         if not abs(values['com_offset']) < c:
             return 'com_offset needs |h| < c: the centre of mass inside the body'
-        return _inertia_problem(values)
+        return inertia_problem(values)
+
+    def declared_values(self):
+        return [self.mass, *self.inertia_per_mass, self.product_per_mass, self.gravity,
+                *self.semi_axes, self.com_offset]
 
     @property
     def inertia_matrix(self) -> np.ndarray:
@@ -122,89 +132,41 @@ class Rattleback(AttitudeState, Model):
         """(semi-axes, height of its centre above G) of the ellipsoid that draws the body."""
         return self.semi_axes, self.com_offset
 
-    def contact(self, gamma):
-        """(r, ∂r/∂γ): the contact point relative to G in the body frame for the upward
-        vertical γ, and its derivative (r = (0, 0, h) − G γ/√(γᵀ G γ))."""
-        g = np.array(self.semi_axes) ** 2
-        g_gamma = g * gamma
-        s = math.sqrt(gamma @ g_gamma)
-        r = -g_gamma / s
-        r[2] += self.com_offset
-        return r, -np.diag(g) / s + np.outer(g_gamma, g_gamma) / s**3
+    def contact_point(self, x) -> np.ndarray:
+        """r: the contact point relative to G in the body frame (generated)."""
+        return np.array(self._equations.reported(x)[:3])
 
-    def default_state(self):
-        return np.array([1.0, 0, 0, 0, 0, 0, 0, 0, 0])
-
-    @staticmethod
-    def vertical(q) -> np.ndarray:
-        """γ: the space z axis in body coordinates (the third row of the rotation)."""
-        w, x, y, z = q
-        return np.array((2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)))
-
-    def angular_acceleration(self, x) -> np.ndarray:
-        """ω' of (Euler)."""
-        omega = np.asarray(x[4:7], dtype=float)
-        gamma = self.vertical(x[:4])
-        r, dr = self.contact(gamma)
-        r_dot = dr @ _cross(gamma, omega)
-        inertia, m = self.inertia_matrix, self.mass
-        matrix = inertia + m * ((r @ r) * np.eye(3) - np.outer(r, r))
-        force = _cross(r_dot, omega) + _cross(omega, _cross(r, omega)) + self.gravity * gamma
-        return np.linalg.solve(matrix, -_cross(omega, inertia @ omega) + m * _cross(r, force))
+    def height(self, x) -> float:
+        """z_G = −γ · r: the height of the centre of mass above the plane (m)."""
+        return float(self._equations.reported(x)[3])
 
     def centre_velocity(self, x) -> np.ndarray:
         """v_G = r × ω in the body frame (rolling)."""
-        r, _ = self.contact(self.vertical(x[:4]))
-        return _cross(r, np.asarray(x[4:7], dtype=float))
+        return np.array(self._equations.reported(x)[4:])
 
     def contact_velocity(self, x) -> np.ndarray:
         """The velocity of the material point of the body at the contact, v_G + ω × r (body
         frame): zero on the constraint, whatever the state."""
-        r, _ = self.contact(self.vertical(x[:4]))
-        return self.centre_velocity(x) + _cross(np.asarray(x[4:7], dtype=float), r)
+        *r, _, v1, v2, v3 = self._equations.reported(x)
+        return np.array((v1, v2, v3)) + np.cross(np.asarray(x[4:7], dtype=float), r)
 
-    def rates(self, x, u):
-        qw, qx, qy, qz, w1, w2, w3 = (float(v) for v in x[:7])
-        velocity = _matrix((qw, qx, qy, qz)) @ self.centre_velocity(x)
-        w_dot = self.angular_acceleration(x)
-        return (0.5 * (-qx * w1 - qy * w2 - qz * w3),
-                0.5 * (qw * w1 + qy * w3 - qz * w2),
-                0.5 * (qw * w2 + qz * w1 - qx * w3),
-                0.5 * (qw * w3 + qx * w2 - qy * w1),
-                float(w_dot[0]), float(w_dot[1]), float(w_dot[2]),
-                float(velocity[0]), float(velocity[1]))
-
-    def height(self, x) -> float:
-        """z_G = −γ · r: the height of the centre of mass above the plane (m)."""
-        gamma = self.vertical(x[:4])
-        return float(-gamma @ self.contact(gamma)[0])
-
-    def energy(self, x) -> float:
-        omega = np.asarray(x[4:7], dtype=float)
-        v = self.centre_velocity(x)
-        return float(0.5 * omega @ self.inertia_matrix @ omega + 0.5 * self.mass * v @ v
-                     + self.mass * self.gravity * self.height(x))
+    @staticmethod
+    def vertical(q) -> np.ndarray:
+        """γ: the space z axis in body coordinates (the third row of the rotation)."""
+        w, x, y, z = q[:4]
+        return np.array((2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)))
 
     def yaw_rate(self, x) -> float:
         """γ · ω: the angular velocity about the vertical (rad/s)."""
-        return float(self.vertical(x[:4]) @ np.asarray(x[4:7], dtype=float))
+        return float(self.vertical(x) @ np.asarray(x[4:7], dtype=float))
 
     def outputs(self, x) -> Outputs:
         """Odometry of G: position (x, y, z_G), the attitude q, the body twist (v_G, ω)."""
-        return Outputs(position=(float(x[7]), float(x[8]), self.height(x)),
+        *_, height, v1, v2, v3 = self._equations.reported(x)
+        return Outputs(position=(float(x[7]), float(x[8]), float(height)),
                        orientation=rotations.normalised(tuple(float(v) for v in x[:4])),
-                       linear_velocity=tuple(float(v) for v in self.centre_velocity(x)),
+                       linear_velocity=(float(v1), float(v2), float(v3)),
                        angular_velocity=tuple(float(v) for v in x[4:7]))
-
-
-def _inertia_problem(values):
-    a, b, c = values['inertia_per_mass']
-    d = values['product_per_mass']
-    if not (a * b > d * d and a + b >= c * (1 - 1e-12) and a + c >= b * (1 - 1e-12)
-            and b + c >= a * (1 - 1e-12)):
-        return ('inertia_per_mass and product_per_mass must be the inertia of a body: '
-                'positive definite, each principal moment at most the sum of the others')
-    return None
 
 
 class ParaboloidRattleback(Rattleback):
@@ -213,19 +175,25 @@ class ParaboloidRattleback(Rattleback):
 
     name = 'rattleback_paraboloid'
     shape = 'paraboloid'
+    declaration = RATTLEBACK_PARABOLOID
+    generated = paraboloid_equations
     parameters = _common_parameters() + (
-        PhysicalParameter('curvatures', (SEMI_AXES[2] / SEMI_AXES[0]**2,
-                                         SEMI_AXES[2] / SEMI_AXES[1]**2), 1e-6, 1e6,
-                          '(kappa_1, kappa_2): curvatures of the surface at its vertex '
-                          'along the body axes 1, 2 (1/m)'),
-        PhysicalParameter('vertex_depth', SEMI_AXES[2] - COM_OFFSET, 0.0, 1e3,
-                          'd: the vertex of the paraboloid lies d below the centre of '
+        PhysicalParameter('curvatures', tuple(p.default for p in
+                                              RATTLEBACK_PARABOLOID.parameters[-3:-1]),
+                          1e-6, 1e6, '(kappa_1, kappa_2): curvatures of the surface at its '
+                          'vertex along the body axes 1, 2 (1/m)'),
+        PhysicalParameter('vertex_depth', RATTLEBACK_PARABOLOID.parameters[-1].default, 0.0,
+                          1e3, 'd: the vertex of the paraboloid lies d below the centre of '
                           'mass (m)'),
     )
 
     @classmethod
     def consistency_problem(cls, values):
-        return _inertia_problem(values)
+        return inertia_problem(values)
+
+    def declared_values(self):
+        return [self.mass, *self.inertia_per_mass, self.product_per_mass, self.gravity,
+                *self.curvatures, self.vertex_depth]
 
     @property
     def drawn_ellipsoid(self):
@@ -235,19 +203,8 @@ class ParaboloidRattleback(Rattleback):
         return (math.sqrt(2 * d / self.curvatures[0]), math.sqrt(2 * d / self.curvatures[1]),
                 2 * d), d
 
-    def contact(self, gamma):
-        """(r, ∂r/∂γ) on z = −d + ½(κ1 x² + κ2 y²): the point where the outward normal
-        (κ1 x, κ2 y, −1) is along −γ."""
-        k1, k2 = self.curvatures
-        g1, g2, g3 = gamma
-        x, y = -g1 / (k1 * g3), -g2 / (k2 * g3)
-        dx = np.array((-1.0 / (k1 * g3), 0.0, g1 / (k1 * g3 * g3)))
-        dy = np.array((0.0, -1.0 / (k2 * g3), g2 / (k2 * g3 * g3)))
-        r = np.array((x, y, -self.vertex_depth + 0.5 * (k1 * x * x + k2 * y * y)))
-        return r, np.array((dx, dy, k1 * x * dx + k2 * y * dy))
-
     def fault(self, x):
-        gamma3 = self.vertical(x[:4])[2]
+        gamma3 = self.vertical(x)[2]
         if gamma3 < MINIMUM_COS_TILT:
             angle = math.degrees(math.acos(max(gamma3, -1.0)))
             return (f'tipped over: the body axis 3 is {angle:.0f} deg from the vertical '
