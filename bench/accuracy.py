@@ -25,7 +25,7 @@ from shipped import HORIZON, SIMULATORS, published, reference, shipped_simulatio
 
 TOLERANCES = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)  # rtol = atol
 REPEATS = 3
-SLOW = {}  # the simulators whose runs take long: only some tolerances (none since issue 18)
+SLOW = {}  # simulators whose runs take long: only some tolerances (none since issue 18)
 NOT_ONE_MODEL = ('fleet_sim', 'declared_sim')
 
 
@@ -43,11 +43,16 @@ def measure(executable: str, **overrides) -> tuple[float, float, int]:
 
 
 def main(argv) -> None:
+    """``[--integrator dopri5|dop853] [simulator ...]``: the error-controlled columns of
+    one pair (default dopri5)."""
+    pair = 'dopri5'
+    if argv[:1] == ['--integrator']:
+        pair, argv = argv[1], argv[2:]
     names = argv or sorted(set(SIMULATORS) - set(NOT_ONE_MODEL))
     print(f'# {platform.node()} {platform.machine()}, Python {platform.python_version()}; '
           f'published trajectory over {HORIZON:g} s against DOP853 at 1e-12')
     print('| simulator | RK4 at dt: error, CPU ms per s | '
-          + ' | '.join(f'dopri5 {t:.0e}' for t in TOLERANCES) + ' |')
+          + ' | '.join(f'{pair} {t:.0e}' for t in TOLERANCES) + ' |')
     print('|---|---|' + '---|' * len(TOLERANCES))
     for name in names:
         error, cost, steps = measure(name, integrator='rk4')
@@ -56,7 +61,7 @@ def main(argv) -> None:
             if tolerance not in SLOW.get(name, TOLERANCES):
                 cells.append('')
                 continue
-            error, cost, steps = measure(name, integrator='dopri5',
+            error, cost, steps = measure(name, integrator=pair,
                                          tolerance=[tolerance, tolerance])
             cells.append(f'{error:.1e}, {1e3 * cost:.1f} ({steps})')
         print(f'| {name} | ' + ' | '.join(cells) + ' |', flush=True)

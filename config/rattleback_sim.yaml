@@ -4,8 +4,9 @@
   ros__parameters:
     shape: ellipsoid           # or paraboloid (curvatures, vertex_depth)
     mode: dynamic              # no efforts: the body moves freely
-    integrator: dopri5         # error-controlled, landing on every publish instant
-    tolerance: [1.0e-6, 1.0e-6]  # [relative, absolute] (integrator: rk4 steps by dt instead)
+    integrator: dop853         # Dormand-Prince 8(5,3), error-controlled, landing on every
+                               # publish instant: within 1e-6 of the exact motion over 10 s
+    tolerance: [1.0e-11, 1.0e-11]  # [relative, absolute] (integrator: rk4 steps by dt instead)
     publish_rate: 50.0
     real_time_factor: 1.0
     publish_clock: true        # the time source of nodes run with use_sim_time:=true

@@ -116,6 +116,51 @@ def dopri5_pair_floats(f, rtol: float, atol: float):
     return pair
 
 
+# --- the Dormand–Prince 8(5,3) pair (DOP853) ------------------------------------------
+#
+# HNW I §II.5 and Hairer's DOP853: twelve stages of order 8, the rate at the new state
+# for the next step (FSAL), and an error estimate mixing embedded solutions of orders 5
+# and 3. The tableau is scipy's (scipy.integrate.DOP853's public class attributes), not
+# copied here. At tight tolerances it needs some 3.5 times fewer evaluations than the
+# 5(4) pair for the same error (bench/accuracy.py: the rattleback), which pays where an
+# evaluation costs more than the stage arithmetic of a generic (not generated) step.
+
+DOP853_ERROR_ORDER = 7  # h ∝ err^(-1/(7+1)), as scipy's and Hairer's controllers
+
+
+def dop853_pair_floats(f, rtol: float, atol: float):
+    """pair(t, x, u, h, k1) -> (new, k13, err): one DOP853 step of h on float lists from
+    k1 = f(t, x, u), the rate k13 = f(t + h, new, u) at the new state and the error norm
+    |h| ‖e5‖² / √((‖e5‖² + 0.01 ‖e3‖²) n) of the scaled order-5 and order-3 estimates
+    (Hairer's DOP853; scipy's ``DOP853._estimate_error_norm``), scale
+    atol + rtol · max(|x_i|, |new_i|)."""
+    from scipy.integrate import DOP853
+    a, b, c = DOP853.A, DOP853.B, DOP853.C
+    e3, e5 = DOP853.E3, DOP853.E5
+    stages = DOP853.n_stages
+
+    def pair(t, x, u, h, k1):
+        start = np.asarray(x, dtype=float)
+        rates = np.empty((stages + 1, start.size))
+        rates[0] = k1
+        for stage in range(1, stages):
+            rates[stage] = f(t + c[stage] * h,
+                             (start + h * (a[stage, :stage] @ rates[:stage])).tolist(), u)
+        new = (start + h * (b @ rates[:stages])).tolist()
+        rates[stages] = f(t + h, new, u)
+        scale = atol + rtol * np.maximum(np.abs(start), np.abs(new))
+        high = float(np.sum((e5 @ rates / scale) ** 2))
+        low = float(np.sum((e3 @ rates / scale) ** 2))
+        norm = 0.0 if high == 0.0 and low == 0.0 else \
+            abs(h) * high / math.sqrt((high + 0.01 * low) * start.size)
+        return new, rates[stages].tolist(), norm
+
+    return pair
+
+
+ERROR_ORDERS = {'dopri5': DOPRI5_ERROR_ORDER, 'dop853': DOP853_ERROR_ORDER}
+
+
 def initial_step(f, t, x, u, k1, rtol, atol, order=DOPRI5_ERROR_ORDER) -> float:
     """A first step from the sizes of x, x' and x'' (HNW II.4, 'starting step size')."""
     scale = [atol + rtol * abs(v) for v in x]
@@ -139,9 +184,11 @@ class ErrorControl:
     taken as the next proposal, which carries over from interval to interval.
     Everything is a function of the states and inputs only, so runs repeat bitwise."""
 
-    def __init__(self, field, pair, rtol: float, atol: float) -> None:
+    def __init__(self, field, pair, rtol: float, atol: float,
+                 order: int = DOPRI5_ERROR_ORDER) -> None:
         self._field, self._pair = field, pair
         self.rtol, self.atol = rtol, atol
+        self.order = order  # of the pair's error estimate: h ∝ err^(-1/(order+1))
         self.restart()
 
     def restart(self) -> None:
@@ -156,8 +203,9 @@ class ErrorControl:
         state, held, rate = self._last
         k1 = rate if state is x and held == u else self._field(t, x, u)
         if self._h is None:
-            self._h = initial_step(self._field, t, x, u, k1, self.rtol, self.atol)
-        done, h, exponent = 0.0, self._h, -1.0 / (DOPRI5_ERROR_ORDER + 1)
+            self._h = initial_step(self._field, t, x, u, k1, self.rtol, self.atol,
+                                   self.order)
+        done, h, exponent = 0.0, self._h, -1.0 / (self.order + 1)
         after_rejection, tries = False, 0
         while True:
             remaining = duration - done

@@ -1,5 +1,6 @@
 """Simulation of one model in one mode, without ROS: fixed steps of ``dt`` (RK4, DLA), or
-intervals of ``dt`` each covered by error-controlled steps (Dormand–Prince 5(4)).
+intervals of ``dt`` each covered by error-controlled steps (Dormand–Prince 5(4) or
+8(5,3)).
 
 The simulator node wraps a :class:`Simulation`; tests, demos and benchmarks
 use it directly, so what they check is exactly what the node runs.
@@ -12,11 +13,11 @@ import math
 import numpy as np
 
 from nh_sim.discrete_mechanics import LagrangianForm
-from nh_sim.integrators import DEFAULT_TOLERANCE, ErrorControl, tolerance_problem
+from nh_sim.integrators import DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl, tolerance_problem
 from nh_sim.models.base import Model
 
-INTEGRATORS = ('rk4', 'dla', 'dopri5')  # dla: models with a LagrangianForm, dynamic mode
-ERROR_CONTROLLED = ('dopri5',)  # dt is the interval it lands on, not its step
+INTEGRATORS = ('rk4', 'dla', 'dopri5', 'dop853')  # dla: models with a LagrangianForm, dynamic
+ERROR_CONTROLLED = ('dopri5', 'dop853')  # dt is the interval it lands on, not its step
 
 
 def step_of(integrator: str, dt: float, publish_rate: float) -> float:
@@ -28,10 +29,10 @@ def step_of(integrator: str, dt: float, publish_rate: float) -> float:
 class Simulation:
     """State, time and the held command of ``model`` in ``mode``, stepped by ``dt``.
 
-    With ``integrator='dopri5'`` each :meth:`step` covers ``dt`` (the node's publish
-    period, where commands change) by as many Dormand–Prince steps as ``tolerance`` =
-    (relative, absolute) needs, landing exactly on its end; the model's ``constrain``
-    acts after every accepted one."""
+    With ``integrator='dopri5'`` (or ``'dop853'``) each :meth:`step` covers ``dt`` (the
+    node's publish period, where commands change) by as many Dormand–Prince steps as
+    ``tolerance`` = (relative, absolute) needs, landing exactly on its end; the model's
+    ``constrain`` acts after every accepted one."""
 
     def __init__(self, model: Model, mode: str, dt: float, initial_state=None,
                  integrator: str = 'rk4', tolerance=DEFAULT_TOLERANCE) -> None:
@@ -79,8 +80,9 @@ class Simulation:
         self._model = model
         if self.integrator in ERROR_CONTROLLED:
             rtol, atol = self.tolerance
-            self._control = ErrorControl(model.rate_field(self.mode),
-                                         model.pair(self.mode, rtol, atol), rtol, atol)
+            self._control = ErrorControl(
+                model.rate_field(self.mode), model.pair(self.mode, rtol, atol, self.integrator),
+                rtol, atol, ERROR_ORDERS[self.integrator])
         else:
             self._step = model.stepper(self.mode, self.dt)
         if self.integrator == 'dla':

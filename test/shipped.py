@@ -61,14 +61,14 @@ def published(executable: str, horizon: float = HORIZON, **overrides):
     return (sim, *sim.run(horizon, every))
 
 
-def reference(sim: Simulation, times) -> np.ndarray:
+def reference(sim: Simulation, times, tolerance: float = REFERENCE_TOLERANCE) -> np.ndarray:
     """The states at ``times`` from sim's initial state under its (held) command, by
-    scipy's DOP853 at rtol = atol = 1e-12, the model's constrain applied at the end
-    (for the attitude's norm, a kinematic mode's velocities)."""
+    scipy's DOP853 at rtol = atol = ``tolerance`` (default 1e-12), the model's constrain
+    applied at the end (for the attitude's norm, a kinematic mode's velocities)."""
     model, mode, command = sim.model, sim.mode, sim.command
     field = model.vector_field(mode)
     solution = solve_ivp(lambda t, x: field(t, x, command), (times[0], times[-1]),
-                         sim.state, method='DOP853', t_eval=times, rtol=REFERENCE_TOLERANCE,
-                         atol=REFERENCE_TOLERANCE)
+                         sim.state, method='DOP853', t_eval=times, rtol=tolerance,
+                         atol=tolerance)
     return np.array([model.constrain(mode, t, x, command)
                      for t, x in zip(times, solution.y.T)])

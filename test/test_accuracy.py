@@ -1,12 +1,15 @@
 """Each simulator's shipped accuracy (README, "Integrators"): the published trajectory of
 its shipped config (config/<simulator>.yaml, its integrator and tolerance or dt; no input)
 over the demo horizon stays within the documented error of scipy's DOP853 at
-rtol = atol = 1e-12 (bench/accuracy.py measures the whole table)."""
+rtol = atol = 1e-12 (bench/accuracy.py measures the whole table); a simulator that ships
+DOP853 itself (the rattleback) is judged against scipy's at 1e-13, a reference ten times
+tighter than it, so that the two runs' errors do not cancel."""
 
 import numpy as np
 import pytest
 
-from shipped import HORIZON, published, reference, shipped_simulation
+from nh_sim.simulation import ERROR_CONTROLLED
+from shipped import HORIZON, REFERENCE_TOLERANCE, published, reference, shipped_simulation
 
 VAKONOMIC = dict(principle='vakonomic', initial_state=[0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0])
 # (simulator, parameters over the shipped ones, horizon, documented error): the largest
@@ -25,8 +28,9 @@ SHIPPED_ACCURACY = [
     ('knife_edge_sim', VAKONOMIC, HORIZON, 3.0),  # rk4: φ' off by 1.2 rad/s at 10 s
     ('toda_sim', {}, HORIZON, 3e-11),
     ('rigid_body_sim', {}, HORIZON, 2e-11),
-    ('rattleback_sim', {}, 1.0, 1e-3),  # 10 s take a minute: bench/accuracy.py (8e-2)
+    ('rattleback_sim', {}, HORIZON, 1e-6),  # dop853 at 1e-11 (issue 20: 1e-6 over 10 s)
 ]
+TIGHTER = {'rattleback_sim': 1e-13}  # the reference's tolerance where 1e-12 is not tighter
 
 
 @pytest.mark.parametrize('executable, overrides, horizon, documented', SHIPPED_ACCURACY,
@@ -35,9 +39,10 @@ SHIPPED_ACCURACY = [
 def test_the_shipped_config_is_within_its_documented_error(executable, overrides, horizon,
                                                            documented):
     sim, times, states = published(executable, horizon, **overrides)
-    truth = reference(shipped_simulation(executable, **overrides), times)
+    truth = reference(shipped_simulation(executable, **overrides), times,
+                      TIGHTER.get(executable, REFERENCE_TOLERANCE))
     error = float(np.max(np.abs(states - truth)))
     print(f'{executable} {overrides or ""}: {sim.integrator} '
-          f'{sim.tolerance if sim.integrator == "dopri5" else sim.dt}, largest error over '
-          f'{horizon:g} s {error:.2e} (documented {documented:.0e})')
+          f'{sim.tolerance if sim.integrator in ERROR_CONTROLLED else sim.dt}, largest error '
+          f'over {horizon:g} s {error:.2e} (documented {documented:.0e})')
     assert sim.fault is None and error <= documented

@@ -1,10 +1,12 @@
 """RK4 has global order 4 (error ratio 16 per halving of dt); the Dormand–Prince pair
-has order 5 with an order-4 estimate, and its control meets the tolerance."""
+has order 5 with an order-4 estimate, DOP853 order 8 with an order-7 estimate, and
+their control meets the tolerance."""
 
 import numpy as np
 import pytest
 
-from nh_sim.integrators import ErrorControl, dopri5_pair_floats, rk4_step
+from nh_sim.integrators import (DOP853_ERROR_ORDER, ErrorControl, dop853_pair_floats,
+                                dopri5_pair_floats, rk4_step)
 
 
 def oscillator(t, x, u):
@@ -60,10 +62,36 @@ def test_dopri5_is_fifth_order_and_its_estimate_fourth():
         pytest.approx([32, 32], rel=0.1)
 
 
-def run_controlled(tolerance, intervals=50, interval=0.1, inputs=None):
-    control = ErrorControl(oscillator_floats, dopri5_pair_floats(oscillator_floats, tolerance,
-                                                                 tolerance),
-                           tolerance, tolerance)
+def test_dop853_is_eighth_order_and_its_step_is_scipys():
+    """On x' = cos(t) x (x = exp(sin t)) the local error is ∝ h⁹: between the ratios of
+    orders 7 and 9 (256, 1024) per halving of h before rounding sets in; the estimate
+    shrinks faster than an order-5 one would (64). The new state is scipy's DOP853 step
+    of the same h (the same tableau), the rate returned is the one at the new state."""
+    import math
+    from scipy.integrate import DOP853
+
+    def growth(t, x, u):
+        return [math.cos(t) * x[0]]
+    pair = dop853_pair_floats(growth, 1.0, 1.0)  # rtol = atol = 1: the raw norm
+    errors, estimates = [], []
+    for h in (0.8, 0.4, 0.2):
+        new, rate, estimate = pair(0.0, [1.0], [], h, growth(0.0, [1.0], []))
+        errors.append(abs(new[0] - math.exp(math.sin(h))))
+        estimates.append(estimate)
+        assert rate == pytest.approx(growth(h, new, []), abs=1e-15)
+        solver = DOP853(lambda t, y: growth(t, y, []), 0.0, [1.0], h, first_step=h, rtol=1.0,
+                        atol=1.0)
+        solver.step()
+        assert (solver.t, list(solver.y)) == (h, pytest.approx(new, abs=1e-15))
+    assert all(256 < errors[i] / errors[i + 1] < 1024 for i in range(2)), errors
+    assert estimates[0] / estimates[1] > 2**(DOP853_ERROR_ORDER - 1), estimates
+
+
+def run_controlled(tolerance, intervals=50, interval=0.1, inputs=None, method='dopri5'):
+    pairs = {'dopri5': (dopri5_pair_floats, 4), 'dop853': (dop853_pair_floats, 7)}
+    make, order = pairs[method]
+    control = ErrorControl(oscillator_floats, make(oscillator_floats, tolerance, tolerance),
+                           tolerance, tolerance, order)
     x, trajectory = [1.0, 0.0], []
     for i in range(intervals):
         x = control.advance(i * interval, x, inputs[i] if inputs else [0.3], interval)
@@ -71,12 +99,14 @@ def run_controlled(tolerance, intervals=50, interval=0.1, inputs=None):
     return np.array(trajectory), control
 
 
-def test_error_control_meets_its_tolerance_and_lands_on_every_interval_end():
-    times = 0.1 * np.arange(1, 51)
+@pytest.mark.parametrize('method, interval', [('dopri5', 0.1), ('dop853', 1.0)])
+def test_error_control_meets_its_tolerance_and_lands_on_every_interval_end(method, interval):
+    """(DOP853 covers a 0.1 s interval in one step to rounding: it gets longer ones.)"""
+    times = interval * np.arange(1, 51)
     exact = np.array([exact_oscillator(t) for t in times])
     errors = []
     for tolerance in (1e-6, 1e-9, 1e-12):
-        trajectory, control = run_controlled(tolerance)
+        trajectory, control = run_controlled(tolerance, interval=interval, method=method)
         errors.append(np.max(np.abs(trajectory - exact)))
         assert errors[-1] <= 20 * tolerance, (tolerance, errors[-1])
         print(f'tolerance {tolerance:.0e}: error {errors[-1]:.2e} in {control.accepted} '

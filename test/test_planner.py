@@ -78,6 +78,7 @@ class Topics:
         self.plans = probe.listen(Path, f'{ns}/plan')
         self.diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
         self.goal_pub = probe.publisher(PoseStamped, f'{ns}/goal_pose')
+        self.first_odom = len(self.odom)  # where the current goal's odometry starts
 
     def status(self):
         return status_of(self.diagnostics, self.ns)
@@ -98,7 +99,7 @@ class Topics:
     def drive_to(self, goal, timeout, msg=None):
         """Send ``goal``; wait for a final state. Returns (status, commands since the goal)."""
         first_command, first_status = len(self.commands), len(self.diagnostics)
-        self.first_plan = len(self.plans)
+        self.first_plan, self.first_odom = len(self.plans), len(self.odom)
         self.goal_pub.publish(msg or goal_msg(*goal))
         self.probe.wait_for(lambda: set(states_since(self.diagnostics, self.ns, first_status))
                             & set(DONE), timeout, f'the planner to finish {goal}')
@@ -109,8 +110,12 @@ class Topics:
     def assert_arrived(self, goal, status):
         assert status['state'] == 'arrived', (status, self.planner and
                                               self.planner.output()[-2000:])
-        self.probe.wait_messages(f'{self.ns}/odom', 2)
-        x, y, yaw = pose_of(self.odom[-1])
+        # the pose after the arrival's stamp, the final zero in force (the probe's own
+        # odometry may lag the planner's on a busy machine: its newest message at this
+        # moment can be one from before the arrival)
+        arrival = status['_stamp'].sec * 1_000_000_000 + status['_stamp'].nanosec
+        final = self.probe.wait_stamp(f'{self.ns}/odom', arrival, start=self.first_odom)
+        x, y, yaw = pose_of(final)
         error = (math.hypot(x - goal[0], y - goal[1]), abs(math.remainder(yaw - goal[2],
                                                                          2 * math.pi)))
         assert error[0] < TOLERANCE[0] and error[1] < TOLERANCE[1], error

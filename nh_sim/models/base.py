@@ -38,7 +38,8 @@ from typing import ClassVar, Mapping
 
 import numpy as np
 
-from nh_sim.integrators import DEFAULT_TOLERANCE, dopri5_pair_floats, rk4_step_floats
+from nh_sim.integrators import (DEFAULT_TOLERANCE, dop853_pair_floats, dopri5_pair_floats,
+                                rk4_step_floats)
 
 
 def cos(x):
@@ -299,10 +300,14 @@ class Model:
         field, dt = self.rate_field(mode), float(dt)
         return lambda t, x, command: rk4_step_floats(field, t, x, command, dt)
 
-    def pair(self, mode: str, rtol: float, atol: float):
-        """pair(t, x, command, h, k1) -> (new, k7, error norm): one Dormand–Prince 5(4)
-        step of ``mode`` on float lists (:func:`~nh_sim.integrators.dopri5_pair_floats`
-        over ``rate_field``); declared models return a generated fused pair."""
+    def pair(self, mode: str, rtol: float, atol: float, method: str = 'dopri5'):
+        """pair(t, x, command, h, k1) -> (new, rate at new, error norm): one step of
+        ``mode`` on float lists by the Dormand–Prince 5(4) pair
+        (:func:`~nh_sim.integrators.dopri5_pair_floats`) or, ``method='dop853'``, the
+        8(5,3) one (:func:`~nh_sim.integrators.dop853_pair_floats`), over ``rate_field``;
+        declared models return a generated fused 5(4) pair."""
+        if method == 'dop853':
+            return dop853_pair_floats(self.rate_field(mode), rtol, atol)
         return dopri5_pair_floats(self.rate_field(mode), rtol, atol)
 
     def vector_field(self, mode: str):

@@ -66,12 +66,12 @@ class DeclaredModel(Model, LagrangianForm):
             return lambda t, x, v: step(t, self.kinematic_state(x, v).tolist(), v)
         return super().stepper(mode, dt)
 
-    def pair(self, mode, rtol, atol):
+    def pair(self, mode, rtol, atol, method='dopri5'):
         """The generated fused Dormand–Prince 5(4) step of the dynamic mode (the generic
-        one over ``rate_field`` for the other modes)."""
-        if mode == 'dynamic' and hasattr(self.generated, 'dopri5_pair'):
+        one over ``rate_field`` for the other modes and for DOP853)."""
+        if mode == 'dynamic' and method == 'dopri5' and hasattr(self.generated, 'dopri5_pair'):
             return self.generated.dopri5_pair(*self._bound, float(rtol), float(atol))
-        return super().pair(mode, rtol, atol)
+        return super().pair(mode, rtol, atol, method)
 
     def energy(self, x):
         """T + V on the constraints (generated)."""

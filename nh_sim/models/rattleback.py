@@ -90,10 +90,11 @@ def inertia_problem(values):
 class Rattleback(AttitudeModel):
     """The rattleback on an ellipsoid; defaults: the set of Kane and Levinson (1982)."""
 
-    # bench/accuracy.py: over the demo's 10 s, 8e-2 against RK4's 0.39 at 1 ms, in 0.56-0.92
-    # of its time (the spin reversal amplifies local errors some 1e4-fold)
-    default_integrator = 'dopri5'
-    default_tolerance = (1e-6, 1e-6)
+    # bench/accuracy.py: over the demo's 10 s, 2e-7 (RK4 at 1 ms: 0.39) in 62 ms of CPU a
+    # simulated second (RK4 at 1 ms: 28; dopri5 needs 1e-12 and 270 ms for 2e-7): the spin
+    # reversal amplifies local errors some 1e4-fold, and DOP853 pays at tight tolerances
+    default_integrator = 'dop853'
+    default_tolerance = (1e-11, 1e-11)
 
     name = 'rattleback'
     shape = 'ellipsoid'

@@ -73,11 +73,12 @@ def common_specs(model: type[Model], use_sim_time: bool = False,
         Spec('dt', 0.001, 'integration step (s) of rk4 and dla', 1e-6, 0.1, read_only=True),
         Spec('integrator', integrator or model.default_integrator,
              'rk4 (fixed step dt), dla (discrete Lagrange-d\'Alembert, fixed step dt, '
-             'dynamic mode of the generated models), or dopri5 (Dormand-Prince 5(4), '
-             'error-controlled within tolerance, landing on every publish instant)',
+             'dynamic mode of the generated models), dopri5 (Dormand-Prince 5(4), '
+             'error-controlled within tolerance, landing on every publish instant) or dop853 '
+             '(Dormand-Prince 8(5,3), likewise: fewer steps at tight tolerances)',
              read_only=True, choices=INTEGRATORS),
-        Spec('tolerance', list(model.default_tolerance), 'dopri5: [relative, absolute] error '
-             'tolerance of each step (error_i <= absolute + relative |x_i| in the RMS norm)',
+        Spec('tolerance', list(model.default_tolerance), 'dopri5, dop853: [relative, absolute] '
+             'error tolerance of each step (error_i <= absolute + relative |x_i|, RMS norm)',
              read_only=True, check=tolerance_problem),
         Spec('publish_rate', 50.0, 'odom/joint_states rate in simulation time (Hz)',
              0.1, 10000.0, read_only=True),
