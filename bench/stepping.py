@@ -19,7 +19,7 @@ For each model, 20 s of free motion at dt = 1 ms:
 Every time is this process's CPU time, the least of 5 interleaved runs, printed as
 a ratio to one measured in the same run.
 
-    ./dev bench stepping
+    ./dev bench stepping [ModelClass ...]   # all, or only these
 """
 
 from __future__ import annotations
@@ -38,6 +38,7 @@ from nh_sim.models import (CartPendulum, ChaplyginSleigh, RollerRacer, Satellite
 from nh_sim.integrators import DEFAULT_TOLERANCE
 from nh_sim.models.rigid_body import GeneralisedRigidBody, MatrixRigidBody
 from nh_sim.models.toda import LongTodaLattice
+from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.models.toda import TodaLattice
 from nh_sim.simulation import Simulation
@@ -62,6 +63,9 @@ CASES = [  # (model, today's hand-written model, initial state)
     (GeneralisedRigidBody(), MatrixRigidBody(),
      [1, 0, 0, 0, 1, 0, 0, 0, 1, 0, -0.03, 4.0, 0.03, 0, -0.05, -4.0, 0.05, 0]),
     (TodaLattice(), LongTodaLattice(), [-2.0, -0.5, 0.5, 2.0, 1.5, 0.3, -0.2, -1.0]),
+    # config/rattleback_sim.yaml: the spin of -5 rad/s that reverses
+    (Rattleback(), oracles.HandRattleback(),
+     [0.9999875, 0.0049999792, 0.0, 0.0, 0.0, 0.0, -5.0, 0.0, 0.0]),
 ]
 
 
@@ -149,7 +153,8 @@ def solve_ivp_row(model, x0, target_error, reference):
     return result
 
 
-def main() -> None:
+def main(argv) -> None:
+    cases = [case for case in CASES if not argv or type(case[0]).__name__ in argv]
     print(f'# {platform.node()} {platform.machine()}, Python {platform.python_version()}, '
           f'numpy {np.__version__}; 20 s of free motion at dt = 1 ms')
     print('| model | Simulation.step (steps/s) | before (steps/s) | speed-up | floor (steps/s) '
@@ -157,7 +162,7 @@ def main() -> None:
           '(rtol) | DOP853 / Simulation.step (rtol) | dopri5 / Simulation.step (tolerance) '
           f'| dopri5 at {DEFAULT_TOLERANCE[0]:.0e}: error, time / Simulation.step |')
     print('|---|---|---|---|---|---|---|---|---|---|---|')
-    for model, hand, x0 in CASES:
+    for model, hand, x0 in cases:
         x0 = np.array(x0, dtype=float)
         floor = ours = before = math.inf
         for _ in range(REPEATS):
@@ -184,7 +189,7 @@ def main() -> None:
     print()
     print('| model | DLA step (steps/s) | RK4 step (steps/s) | DLA / RK4 |')
     print('|---|---|---|---|')
-    for model, _, x0 in CASES[:2]:
+    for model, _, x0 in [case for case in CASES[:2] if case in cases]:
         steps, dla, rk4 = STEPS // 10, math.inf, math.inf
         for _ in range(REPEATS):
             dla = min(dla, simulation_seconds(model, np.array(x0, dtype=float), steps, 'dla')[0])
@@ -194,4 +199,4 @@ def main() -> None:
 
 
 if __name__ == '__main__':
-    main()
+    main(sys.argv[1:])
