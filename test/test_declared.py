@@ -6,7 +6,11 @@ same function with a few dozen floating-point operations in a different order, s
 they differ by a small multiple of the rounding unit (1.1e-16) times the size of
 the terms that are summed. Those terms are O(1)–O(10³) at the sampled states and
 parameters (O(1) masses, lengths and speeds; the largest come from 1/J with J down
-to 0.01), hence a relative bound with an absolute floor of 1e-12 for rates near 0.
+to 0.01), hence a relative bound with an absolute floor of 1e-12 for rates near 0. The
+rattleback's ω' is the solution of a 3×3 system (condition number up to 760 at its
+samples): its error is measured against the solution's size, max(1, |ω'|∞), and its
+steps are compared at dt = 1e-5 s, where they do not amplify the stages' rounding
+(its random bodies are stiff, |∂f/∂x| up to 3e4 /s).
 """
 
 import subprocess
