@@ -3,7 +3,8 @@
 /**/ball_sim:  # any namespace: -r __ns:=/robot1 keeps this file's values
   ros__parameters:
     mode: dynamic              # effort_cmd [u1, u2]: horizontal forces at the centre (N)
-    dt: 0.001
+    integrator: dop853         # Dormand-Prince 8(5,3), landing on every publish instant
+    tolerance: [1.0e-12, 1.0e-12]  # [relative, absolute] (integrator: rk4 steps by dt instead)
     publish_rate: 50.0
     real_time_factor: 1.0
     publish_clock: true        # the time source of nodes run with use_sim_time:=true

@@ -4,7 +4,8 @@
   ros__parameters:
     mode: dynamic              # effort_cmd [u1, u2] of (1.8.2)-(1.8.3); kinematic: cmd_vel
                                # linear.x, linear.y = (x', y') of (1.8.6)-(1.8.8)
-    dt: 0.001
+    integrator: dopri5         # error-controlled, landing on every publish instant
+    tolerance: [1.0e-12, 1.0e-12]  # [relative, absolute] (integrator: rk4 steps by dt instead)
     publish_rate: 50.0
     real_time_factor: 1.0
     publish_clock: true        # the time source of nodes run with use_sim_time:=true

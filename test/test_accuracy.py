@@ -29,8 +29,11 @@ SHIPPED_ACCURACY = [
     ('toda_sim', {}, HORIZON, 3e-11),
     ('rigid_body_sim', {}, HORIZON, 2e-11),
     ('rattleback_sim', {}, HORIZON, 1e-6),  # dop853 at 1e-11 (issue 20: 1e-6 over 10 s)
+    ('ball_sim', {}, HORIZON, 2e-12),
+    ('heisenberg_sim', {}, HORIZON, 2e-13),
 ]
-TIGHTER = {'rattleback_sim': 1e-13}  # the reference's tolerance where 1e-12 is not tighter
+# the reference's tolerance where 1e-12 is not tighter than the simulator's own DOP853
+TIGHTER = {'rattleback_sim': 1e-13, 'ball_sim': 1e-13}
 
 
 @pytest.mark.parametrize('executable, overrides, horizon, documented', SHIPPED_ACCURACY,

@@ -37,6 +37,8 @@ class HeisenbergSystem(DeclaredModel):
     """State [x, y, z, x_dot, y_dot, z_dot]; efforts [u1, u2] (dynamic), cmd_vel
     (linear.x, linear.y) = (x', y') (kinematic)."""
 
+    default_integrator = 'dopri5'  # bench/accuracy.py: 6.2e-14 in 0.6 ms (RK4: 5.1e-13 in 3.3)
+
     name = 'heisenberg'
     declaration = HEISENBERG
     generated = generated
@@ -92,6 +94,20 @@ class HeisenbergSystem(DeclaredModel):
             return lambda t, x, u: self.completed(step(t, self.chart(x), u))
         step = self.generated.kinematic_rk4_step(float(dt))
         return lambda t, x, v: self.completed(step(t, self.kinematic_state(x, v)[:5].tolist(), v))
+
+    def pair(self, mode, rtol, atol, method='dopri5'):
+        """The generated fused Dormand–Prince 5(4) step on the chart, z' completed from the
+        constraint (its rate from the constraint differentiated); the generic pairs over
+        the state's rates otherwise."""
+        if mode != 'dynamic' or method != 'dopri5':
+            return super().pair(mode, rtol, atol, method)
+        on_chart = self.generated.dopri5_pair(float(rtol), float(atol))
+
+        def pair(t, x, u, h, k1):
+            new, rate, error = on_chart(t, self.chart(x), u, h, list(k1[:5]))
+            return (self.completed(new),
+                    [*rate, vertical_rate(new[0], new[1], rate[3], rate[4])], error)
+        return pair
 
     def constrain(self, mode, t, x, command):
         if mode == 'kinematic':

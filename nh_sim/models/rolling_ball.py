@@ -47,6 +47,11 @@ _DECLARED = {p.name: p for p in declared_parameters(ROLLING_BALL)}
 class RollingBall(AttitudeModel):
     """The Chaplygin ball; state [x, y, q_w, q_x, q_y, q_z, Omega1, Omega2, Omega3]."""
 
+    # bench/accuracy.py: one DOP853 step a publish period is at rounding (8.9e-12 over the
+    # demo's 10 s) in 3.3 ms a simulated second; RK4 at 1 ms 1.2e-11 in 11, dopri5 at
+    # 1e-12 1.6e-11 in 5.6
+    default_integrator = 'dop853'
+
     name = 'ball'
     declaration = ROLLING_BALL
     generated = generated
