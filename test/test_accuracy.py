@@ -49,3 +49,29 @@ def test_the_shipped_config_is_within_its_documented_error(executable, overrides
           f'{sim.tolerance if sim.integrator in ERROR_CONTROLLED else sim.dt}, largest error '
           f'over {horizon:g} s {error:.2e} (documented {documented:.0e})')
     assert sim.fault is None and error <= documented
+
+
+ONE_MODEL = sorted({c[0] for c in SHIPPED_ACCURACY})
+
+
+@pytest.mark.parametrize('executable', ONE_MODEL)
+def test_every_integrator_runs_every_shipped_config_to_the_same_motion(executable):
+    """rk4, dopri5 and dop853 (and dla where the model has it) over 1 s of each shipped
+    config: no fault, and the same published motion within the coarsest's error (RK4 at
+    1 ms: 1e-6; dla, of second order: 1e-4; the rattleback's rattling: 1e-3).
+    heisenberg_sim's dopri5 was a fault at every step until its pair was written for its
+    six-long state."""
+    runs = {}
+    for integrator in ('rk4', 'dopri5', 'dop853', 'dla'):
+        try:
+            sim, _, states = published(executable, 1.0, integrator=integrator,
+                                       tolerance=[1e-10, 1e-10])
+        except ValueError as error:  # dla: the model has no Lagrangian form
+            assert integrator == 'dla' and 'dla integrator' in str(error), error
+            continue
+        assert sim.fault is None, (integrator, sim.fault)
+        runs[integrator] = states
+    for integrator, states in runs.items():
+        bound = 1e-3 if executable == 'rattleback_sim' else 1e-4 if integrator == 'dla' \
+            else 1e-6  # dla: second order, at dt = 1 ms
+        assert np.max(np.abs(states - runs['dop853'])) <= bound, integrator
