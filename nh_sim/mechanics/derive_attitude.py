@@ -112,8 +112,9 @@ def on_rotations(expression, entries: tuple):
     expression = sp.sympify(expression)
     if not expression.has(*entries):
         return expression
-    aside = {a: sp.Dummy() for a in expression.atoms(sp.Derivative, sp.Function)
-             if a.has(*entries)}
+    aside = {a: sp.Symbol(f'_aside{i}', real=True) for i, a in enumerate(sorted(
+        (a for a in expression.atoms(sp.Derivative, sp.Function) if a.has(*entries)),
+        key=sp.default_sort_key))}  # names of their own (a declaration's never begin with _)
     numerator, denominator = sp.fraction(sp.together(expression.xreplace(aside)))
     basis = _orthogonality(entries)
 
