@@ -159,6 +159,7 @@ def dop853_pair_floats(f, rtol: float, atol: float):
 
 
 ERROR_ORDERS = {'dopri5': DOPRI5_ERROR_ORDER, 'dop853': DOP853_ERROR_ORDER}
+PAIRS = {'dopri5': dopri5_pair_floats, 'dop853': dop853_pair_floats}  # the generic ones
 
 
 def initial_step(f, t, x, u, k1, rtol, atol, order=DOPRI5_ERROR_ORDER) -> float:

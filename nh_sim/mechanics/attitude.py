@@ -85,6 +85,9 @@ class AttitudeDeclaration(Declaration):
     # definitions the generated module evaluates at a state (its closure ``reported``):
     # what a model publishes besides the state (a contact point, a height)
     reported: tuple[str, ...] = ()
+    # generate the fused RK4 step and Dormand–Prince pair (False: the models step by the
+    # generic ones over the generated rates, which is faster where the rates are long)
+    fused: bool = True
 
     @property
     def velocities(self) -> tuple[str, ...]:

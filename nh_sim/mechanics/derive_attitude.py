@@ -103,12 +103,13 @@ def _orthogonality(entries: tuple) -> sp.GroebnerBasis:
                        *entries, order='lex')
 
 
-def on_rotations(expression, entries: tuple):
+def on_rotations(expression, entries: tuple, speeds=()):
     """``expression`` reduced modulo R's orthogonality (:func:`_orthogonality`): equal to
     it on SO(3), and without the sums of products of R's entries that are constants
     there. Kept definitions (their applied functions, of R's entries, and the
     derivatives taken of them) stand aside as coefficients; a non-polynomial expression
-    has its numerator and denominator reduced."""
+    has its numerator and denominator reduced. The result is written as a sum over the
+    monomials in ``speeds`` with the common factors of each coefficient taken out."""
     expression = sp.sympify(expression)
     if not expression.has(*entries):
         return expression
@@ -121,7 +122,12 @@ def on_rotations(expression, entries: tuple):
     def reduced(part):
         if not part.has(*entries) or not part.is_polynomial(*entries):
             return part
-        return sp.reduced(sp.expand(part), basis.exprs, *entries, order='lex')[1]
+        remainder = sp.reduced(sp.expand(part), basis.exprs, *entries, order='lex')[1]
+        present = [g for g in speeds if remainder.has(g)]
+        if not present:
+            return remainder
+        return sp.Add(*(sp.factor_terms(c) * sp.Mul(*(g**k for g, k in zip(present, powers)))
+                        for powers, c in sp.Poly(remainder, *present).terms()))
 
     back = {dummy: atom for atom, dummy in aside.items()}
     return (reduced(numerator) / reduced(denominator)).xreplace(back)
@@ -249,7 +255,7 @@ def derive(declaration: AttitudeDeclaration) -> AttitudeEquations:
 
     def orthogonal(expression):
         for entries in all_entries:
-            expression = on_rotations(expression, entries)
+            expression = on_rotations(expression, entries, speeds)
         return expression
 
     reduced_mass = (basis.T * mass * basis).applyfunc(orthogonal)

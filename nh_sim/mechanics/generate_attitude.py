@@ -2,7 +2,7 @@
 
 The same closures as the other declared systems where they mean the same thing: the
 rates (floats and batches), the fused RK4 step, the fused Dormand–Prince 5(4) pair
-(``dopri5_pair``) and the energy vᵀp − L; the declaration's ``reported`` definitions
+(``dopri5_pair``; both unless the declaration says ``fused=False``) and the energy vᵀp − L; the declaration's ``reported`` definitions
 (closure ``reported``). The discrete
 Lagrange–d'Alembert step, the kinematic mode and the terms in (q, q') are not
 generated: the velocities of an attitude are not the derivatives of its coordinates.
@@ -24,14 +24,15 @@ class AttitudeModule(Module):
                      _tuple)
         self.closure('rates_batch', 'rates on the rows of an (n, N) state batch.', [x, u],
                      eq.rates, _tuple, batch=True)
-        # the fused step of x' = rates(x, u) in the state's order (which may interleave
-        # coordinates and speeds): Module.rk4 reads the rates as the "velocity"
-        self.eq = types.SimpleNamespace(state=eq.state, inputs=eq.inputs, velocity=eq.rates,
-                                        parameters=eq.parameters)
-        self.rk4('rk4_step', 'step(t, state, inputs) -> the state after one RK4 step of dt, the '
-                 'inputs held (the quaternion is not normalised here).', [])
-        embedded_pair(self, 'dopri5_pair', [])  # the fused Dormand–Prince 5(4) step, likewise
-        self.eq = eq
+        if self.declaration.fused:
+            # the fused step of x' = rates(x, u) in the state's order (which may interleave
+            # coordinates and speeds): Module.rk4 reads the rates as the "velocity"
+            self.eq = types.SimpleNamespace(state=eq.state, inputs=eq.inputs,
+                                            velocity=eq.rates, parameters=eq.parameters)
+            self.rk4('rk4_step', 'step(t, state, inputs) -> the state after one RK4 step of '
+                     'dt, the inputs held (the quaternion is not normalised here).', [])
+            embedded_pair(self, 'dopri5_pair', [])  # the fused Dormand–Prince 5(4) step
+            self.eq = eq
         self.closure('energy', 'vᵀ ∂L/∂v − L = T₂ − T₀ + V on the chart.', [x], [eq.energy],
                      lambda o: o[0])
         if eq.reported:

@@ -320,6 +320,9 @@ def _rattleback(name: str, surface: str, geometry, contact) -> AttitudeDeclarati
                      'y_dot - (R_21*v1 + R_22*v2 + R_23*v3)'),
         speeds=(('omega_1', 'omega_1'), ('omega_2', 'omega_2'), ('omega_3', 'omega_3')),
         order=('q_w', 'q_x', 'q_y', 'q_z', 'omega_1', 'omega_2', 'omega_3', 'x', 'y'),
+        # the generic RK4 and pairs over the generated rates are faster here than fused
+        # ones (bench/README.md, "stepping": 18.9 against 22.5 us an RK4 step)
+        fused=False,
     )
 
 

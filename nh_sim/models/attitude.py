@@ -1,6 +1,7 @@
 """Models generated from a declaration with attitudes (:mod:`nh_sim.mechanics.attitude`).
 
-The generated fused RK4 step advances the state; ``constrain`` then projects each
+The generated fused RK4 step advances the state (for a module generated without fused
+steps, the generic RK4 and pairs over its generated rates); ``constrain`` then projects each
 attitude quaternion back onto the unit sphere (the flow keeps |P| = 1, the projection
 removes the integrator's O(dt⁵) drift of a step).
 """
@@ -11,6 +12,7 @@ import math
 
 import numpy as np
 
+from nh_sim.integrators import PAIRS, rk4_step_floats
 from nh_sim.models.declared import DeclaredModel
 
 ATTITUDE_TOLERANCE = 1e-6  # | |P| − 1 | of a state given to the simulator
@@ -27,17 +29,37 @@ class AttitudeModel(DeclaredModel):
             state[part.start] = 1.0
         return state
 
+    def _float_field(self):
+        """f(t, x, u) of the dynamic mode on float lists: the generated closure itself (no
+        batch dispatch: what the generic steps of a module without fused ones call)."""
+        rates = self._equations.rates
+        return lambda t, x, u: rates(x, u)
+
     def stepper(self, mode, dt):
-        if mode == 'dynamic':
+        if mode == 'dynamic' and hasattr(self.generated, 'rk4_step'):
             return self.generated.rk4_step(*self._bound, float(dt))
+        if mode == 'dynamic':  # a module generated without fused steps: RK4 over its rates
+            field, dt = self._float_field(), float(dt)
+            return lambda t, x, u: rk4_step_floats(field, t, x, u, dt)
         return super().stepper(mode, dt)
+
+    def pair(self, mode, rtol, atol, method='dopri5'):
+        if mode == 'dynamic' and not hasattr(self.generated, 'dopri5_pair'):
+            return PAIRS[method](self._float_field(), rtol, atol)
+        return super().pair(mode, rtol, atol, method)
+
+    def __init__(self, **values: float) -> None:
+        super().__init__(**values)
+        object.__setattr__(self, '_quaternion_starts', tuple(
+            part.start for part in self.declaration.quaternion_slices()))
 
     def constrain(self, mode, t, x, command):
         """The state with each quaternion normalised, as a list of floats (the hot path)."""
-        state = [float(v) for v in x]
-        for part in self.declaration.quaternion_slices():
-            norm = math.sqrt(sum(v * v for v in state[part]))
-            state[part] = [v / norm for v in state[part]]
+        state = x[:] if type(x) is list else [float(v) for v in x]
+        for i in self._quaternion_starts:
+            w, a, b, c = state[i:i + 4]
+            scale = 1.0 / math.sqrt(w * w + a * a + b * b + c * c)
+            state[i:i + 4] = w * scale, a * scale, b * scale, c * scale
         return state
 
     def state_problem(self, x):

@@ -38,8 +38,7 @@ from typing import ClassVar, Mapping
 
 import numpy as np
 
-from nh_sim.integrators import (DEFAULT_TOLERANCE, dop853_pair_floats, dopri5_pair_floats,
-                                rk4_step_floats)
+from nh_sim.integrators import DEFAULT_TOLERANCE, PAIRS, rk4_step_floats
 
 
 def cos(x):
@@ -306,9 +305,7 @@ class Model:
         (:func:`~nh_sim.integrators.dopri5_pair_floats`) or, ``method='dop853'``, the
         8(5,3) one (:func:`~nh_sim.integrators.dop853_pair_floats`), over ``rate_field``;
         declared models return a generated fused 5(4) pair."""
-        if method == 'dop853':
-            return dop853_pair_floats(self.rate_field(mode), rtol, atol)
-        return dopri5_pair_floats(self.rate_field(mode), rtol, atol)
+        return PAIRS[method](self.rate_field(mode), rtol, atol)
 
     def vector_field(self, mode: str):
         """``rate_field`` returning arrays (for array states and batches)."""
