@@ -90,8 +90,8 @@ def inertia_problem(values):
 class Rattleback(AttitudeModel):
     """The rattleback on an ellipsoid; defaults: the set of Kane and Levinson (1982)."""
 
-    # bench/accuracy.py: over the demo's 10 s, 2e-7 (RK4 at 1 ms: 0.39) in 62 ms of CPU a
-    # simulated second (RK4 at 1 ms: 28; dopri5 needs 1e-12 and 270 ms for 2e-7): the spin
+    # bench/accuracy.py: over the demo's 10 s, 2e-7 (RK4 at 1 ms: 0.39) in 58 ms of CPU a
+    # simulated second (RK4 at 1 ms: 19; dopri5 needs 1e-12 and 179 ms for 2e-7): the spin
     # reversal amplifies local errors some 1e4-fold, and DOP853 pays at tight tolerances
     default_integrator = 'dop853'
     default_tolerance = (1e-11, 1e-11)
