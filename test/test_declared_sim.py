@@ -96,6 +96,7 @@ MALFORMED = {
     'kinematic mode missing a speed': (19, '', 17, "missing ['omega']"),
     'syntax of an expression': (14, '  push: x_dot*cos(phi +', 14, 'not an expression'),
     'not YAML': (9, '  - [x_dot', 10, 'not valid YAML'),
+    'kept without attitudes': (7, 'kept: [x]', 7, 'kept needs attitudes'),
 }
 
 

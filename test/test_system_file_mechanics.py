@@ -15,7 +15,10 @@
   changes at the power F_c·v₀ the generated ``energy_terms`` report, a run whose energy
   the plate pumps is not faulted, and without that power its steps would be;
 - a planar file with the time and no attitude (a knife edge on a moving belt) is
-  Lagrange–d'Alembert with its affine constraint too, published as a planar vehicle.
+  Lagrange–d'Alembert with its affine constraint too, published as a planar vehicle;
+- systems/rattleback.yaml (an attitude, rolling, its contact point ``kept``): its rates
+  equal rattleback_sim's, and a ``kept`` name that is no definition, or one that depends
+  on the velocities, is refused on its line.
 """
 
 import functools
@@ -35,6 +38,7 @@ from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
 
 TOP = REPO / 'systems' / 'heavy_top.yaml'
 BALL = REPO / 'systems' / 'ball_on_turning_plate.yaml'
+RATTLEBACK = REPO / 'systems' / 'rattleback.yaml'
 
 
 @pytest.fixture(scope='module')
@@ -418,3 +422,32 @@ def test_over_topics_the_top_keeps_its_energy_and_vertical_momentum(probe, top, 
     assert max(abs(m - momentum[0]) for m in momentum) <= 1e-7
     assert float(status['energy']) == pytest.approx(initial, abs=1e-7)
     assert abs(turned.w - start[0]) > 1e-3  # it moved
+
+
+def test_the_rattleback_file_is_rattleback_sim(cache):
+    """The file's state is (x, y, q, ω), rattleback_sim's (q, ω, x, y): the same rates."""
+    from nh_sim.models.rattleback import Rattleback
+    model, reference = model_class(RATTLEBACK, cache_directory=cache)(), Rattleback()
+    rng = np.random.default_rng(12)
+    for _ in range(100):
+        tilt = Rotation.from_rotvec([*rng.uniform(-0.4, 0.4, 2), 0.0]) \
+            * Rotation.from_euler('z', rng.uniform(-math.pi, math.pi))
+        q, w, xy = np.roll(tilt.as_quat(), 1), rng.normal(0, 3, 3), rng.normal(size=2)
+        got = np.array(model.rates([*xy, *q, *w], []))
+        expected = np.array(reference.rates([*q, *w, *xy], []))
+        expected = np.concatenate([expected[7:], expected[:7]])
+        assert np.max(np.abs(got - expected)) <= 1e-12 * max(1.0, np.max(np.abs(expected)))
+
+
+@pytest.mark.parametrize('kept, words', [('[r1, nothing]', "'nothing' is not a definition"),
+                                         ('[r1, v1]', 'must not depend on the velocities')])
+def test_a_bad_kept_name_is_refused_on_its_line(tmp_path, kept, words):
+    from nh_sim.mechanics.yaml_system import SystemFileError, check, load
+    lines = RATTLEBACK.read_text().splitlines()
+    line = next(i for i, text in enumerate(lines) if text.startswith('kept:'))
+    lines[line] = f'kept: {kept}'
+    path = tmp_path / 'rattleback.yaml'
+    path.write_text('\n'.join(lines) + '\n')
+    with pytest.raises(SystemFileError) as refused:
+        check(load(path))
+    assert str(refused.value).startswith(f'{path}:{line + 1}: ') and words in str(refused.value)

@@ -54,7 +54,7 @@ POSE_FIELDS = ('x', 'y', 'yaw')
 MODES = ('dynamic', 'kinematic', 'prescribed')
 KEYS = ('name', 'title', 'coordinates', 'parameters', 'kinetic', 'potential', 'dissipation',
         'constraints', 'speeds', 'inputs', 'definitions', 'odometry', 'joints', 'kinematic',
-        'modes', 'prescribed', 'attitudes')
+        'modes', 'prescribed', 'attitudes', 'kept')
 ATTITUDE_KEYS = ('frame', 'quaternion', 'matrix', 'body', 'spatial')
 REQUIRED = ('coordinates', 'kinetic', 'speeds')
 PARAMETER_KEYS = ('symbol', 'default', 'range', 'unit', 'meaning', 'note')
@@ -216,6 +216,21 @@ def _attitude(reader: _Reader, node, index: int) -> Attitude:
     return Attitude(**fields)
 
 
+def _kept(reader: _Reader, sections, definitions) -> tuple[str, ...]:
+    """The names of ``kept``: definitions kept whole through the derivation
+    (:class:`~nh_sim.mechanics.attitude.AttitudeDeclaration`)."""
+    if 'kept' not in sections:
+        return ()
+    defined = {name for name, _ in definitions}
+    kept = []
+    for node in reader.sequence(sections['kept'][1], 'kept'):
+        name = reader.name(node, 'a kept definition')
+        if name not in defined:
+            reader.fail(node, f'kept: {name!r} is not a definition of this file')
+        kept.append(name)
+    return tuple(kept)
+
+
 def _uses_time(texts) -> bool:
     return any(expressions.TIME in identifiers(text) for text in texts)
 
@@ -310,8 +325,12 @@ def load(path, reserved_parameters=()) -> SystemFile:
             if key in sections:
                 reader.fail(sections[key][0], f'the section {key} is not available with '
                             'attitudes or the time t in the mechanics')
-        declaration = AttitudeDeclaration(**fields, attitudes=attitudes, timed=timed)
+        declaration = AttitudeDeclaration(**fields, attitudes=attitudes, timed=timed,
+                                          kept=_kept(reader, sections, definitions))
     else:
+        if 'kept' in sections:
+            reader.fail(sections['kept'][0], 'the section kept needs attitudes or the time '
+                        't in the mechanics (Hamel\'s equations keep definitions whole)')
         declaration = Declaration(**fields, prescribed=_prescribed(
             path, reader, named_expressions, coordinates, speeds, inputs))
 
@@ -634,7 +653,8 @@ def _check_hamel(system: SystemFile) -> None:
         if used:
             raise system.error(section, key, f'{what} uses {used}: write it in the '
                                'coordinates, the velocities and the parameters')
-    sections = (('a constraint', 'constraints'), ('a speed', 'speeds'), ('kinetic', 'kinetic'),
+    sections = (('a kept definition', 'kept'), ('a constraint', 'constraints'),
+                ('a speed', 'speeds'), ('kinetic', 'kinetic'),
                 ('potential', 'potential'), ('input', 'inputs'), ('order', 'speeds'))
     try:
         eq = derive_attitude.derive(d)
