@@ -119,16 +119,30 @@ def _parameter(node, name: str) -> ParameterInfo:
                          descriptor.additional_constraints)
 
 
+PRIVATE_DOMAIN_OFFSET = 116  # the tests' and ./dev's domains are 1-100: these 117-216
+
+
+def private_domain() -> int:
+    """A ROS domain beside this process's own (``ROS_DOMAIN_ID``), for nodes nobody is to
+    discover: Fast DDS takes domains 0-232 on one machine."""
+    own = os.environ.get('ROS_DOMAIN_ID', '0')
+    return ((int(own) if own.isdigit() else 0) + PRIVATE_DOMAIN_OFFSET) % 233
+
+
 @contextlib.contextmanager
 def _started(overrides: dict[str, str], ros_args=()):
     """rclpy's default context, initialised as ``--ros-args`` would (the entry points
-    build their node in it), and shut down afterwards."""
+    build their node in it), and shut down afterwards. Its domain is one of its own
+    (:func:`private_domain`): the nodes built here are never spun, and nothing else
+    should discover them (a participant destroyed while another one in the process or
+    beside it is discovering it once hung Fast DDS 2.14's ``set_listener`` for good: seen
+    in test_user_starts, with the probe's participant in the same process)."""
     import rclpy
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     args = ['nh_sim', '--ros-args', '--log-level', 'warn', '-r', f'__ns:={NAMESPACE}']
     for name, value in overrides.items():
         args += ['-p', f'{name}:={value}']
-    rclpy.init(args=[*args, *ros_args])
+    rclpy.init(args=[*args, *ros_args], domain_id=private_domain())
     try:
         yield
     finally:
@@ -162,7 +176,6 @@ def interface(executable: str, overrides: dict[str, str] | None = None,
     with _started(overrides or {}, ros_args), tempfile.TemporaryDirectory() as scratch:
         bare = Node('bare')  # what every rclpy node declares by itself
         own_parameters, own_endpoints = _declared(bare, 'bare')
-        bare.destroy_node()
         os.chdir(scratch)  # a node that writes a file (the recorder) writes it here
         node = None
         try:
@@ -172,6 +185,7 @@ def interface(executable: str, overrides: dict[str, str] | None = None,
         finally:
             if node is not None:
                 node.destroy_node()
+            bare.destroy_node()  # the last: the context's participant goes once, here
             os.chdir(cwd)
     return Interface(executable, parameters,
                      tuple(e for e in endpoints if e not in own_endpoints),
