@@ -16,8 +16,8 @@ from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.integrators import DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl, tolerance_problem
 from nh_sim.models.base import Model
 
-INTEGRATORS = ('rk4', 'dla', 'dopri5', 'dop853')  # dla: models with a LagrangianForm, dynamic
-ERROR_CONTROLLED = ('dopri5', 'dop853')  # dt is the interval it lands on, not its step
+ERROR_CONTROLLED = tuple(ERROR_ORDERS)  # dopri5, dop853: dt is the interval they land on
+INTEGRATORS = ('rk4', 'dla', *ERROR_CONTROLLED)  # dla: models with a LagrangianForm, dynamic
 
 
 def step_of(integrator: str, dt: float, publish_rate: float) -> float:

@@ -440,7 +440,9 @@ def test_the_rattleback_file_is_rattleback_sim(cache):
 
 
 @pytest.mark.parametrize('kept, words', [('[r1, nothing]', "'nothing' is not a definition"),
-                                         ('[r1, v1]', 'must not depend on the velocities')])
+                                         ('[r1, v1]', 'must not depend on the velocities'),
+                                         ('["__import__(\'os\').system(\'x\')"]',
+                                          'not a usable name')])
 def test_a_bad_kept_name_is_refused_on_its_line(tmp_path, kept, words):
     from nh_sim.mechanics.yaml_system import SystemFileError, check, load
     lines = RATTLEBACK.read_text().splitlines()

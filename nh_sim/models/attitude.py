@@ -44,7 +44,10 @@ class AttitudeModel(DeclaredModel):
         return super().stepper(mode, dt)
 
     def pair(self, mode, rtol, atol, method='dopri5'):
-        if mode == 'dynamic' and not hasattr(self.generated, 'dopri5_pair'):
+        """The generated fused 5(4) pair where the module has one; a generic pair over the
+        generated rates otherwise (DOP853, or a module without fused steps)."""
+        if mode == 'dynamic' and not (method == 'dopri5'
+                                      and hasattr(self.generated, 'dopri5_pair')):
             return PAIRS[method](self._float_field(), rtol, atol)
         return super().pair(mode, rtol, atol, method)
 
