@@ -259,6 +259,34 @@ def recent_diagnostics(messages, name_part: str, count: int) -> list[dict]:
     return found
 
 
+def answer_to(messages, name_part: str, goal) -> dict | None:
+    """The key/values of the newest status whose name contains ``name_part`` and that
+    answers the goal_pose ``goal``: its ``goal_stamp`` (the state answers it) or
+    ``refused_goal_stamp`` (refused at the door) is the goal's stamp
+    (:mod:`nh_sim.nodes.goal_answers`). None while no status names it: a status about the
+    goal before is never taken for its answer."""
+    from nh_sim.nodes.goal_answers import stamp_text
+    stamp = stamp_text(goal.header.stamp)
+    for array in reversed(messages):
+        for status in array.status:
+            if name_part in status.name:
+                values = {kv.key: kv.value for kv in status.values}
+                if stamp in (values.get('goal_stamp'), values.get('refused_goal_stamp')):
+                    return values | {'_level': status.level, '_message': status.message,
+                                     '_stamp': array.header.stamp}
+    return None
+
+
+def wait_answer(probe, messages, name_part: str, goal, states, timeout: float, what: str,
+                progress=None) -> dict:
+    """Wait until the answer to the goal_pose ``goal`` (:func:`answer_to`) is in one of
+    ``states``; that status."""
+    def answered():
+        answer = answer_to(messages, name_part, goal)
+        return answer if answer is not None and answer.get('state') in states else None
+    return probe.wait_for(answered, timeout, what, progress=progress)
+
+
 class NodeProcess:
     """An executable of this package run as a user would, in its own process group."""
 
@@ -331,11 +359,19 @@ def started(executable: str, namespace: str, **parameters):
     return NodeProcess(executable, *args)
 
 
+_last_goal_stamp = 0
+
+
 def goal_msg(x, y, yaw=0.0, frame='odom', quaternion=None):
     """A goal_pose as RViz sends it: (x, y) and the heading ``yaw`` (or ``quaternion``
-    (x, y, z, w) as given) in ``frame``."""
+    (x, y, z, w) as given) in ``frame``, stamped with the wall clock's now (later than
+    every goal made before: its stamp names it in the controller's answer, see
+    :func:`answer_to`)."""
+    global _last_goal_stamp
     from geometry_msgs.msg import PoseStamped
     msg = PoseStamped()
+    _last_goal_stamp = max(time.time_ns(), _last_goal_stamp + 1)
+    msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(_last_goal_stamp, 1_000_000_000)
     msg.header.frame_id = frame
     msg.pose.position.x, msg.pose.position.y = x, y
     q = msg.pose.orientation

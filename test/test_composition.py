@@ -16,7 +16,8 @@ from sensor_msgs.msg import JointState
 from nh_sim.control.closed_loop import run_closed_loop
 from nh_sim.models import CartPendulum
 from nh_sim.nodes.stabiliser_node import SPECS, make_law
-from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started, stop_all
+from rosutil import (NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started, stop_all,
+                     wait_answer)
 
 JUDGED_AT = 5.0  # s of simulation time: the full law has |phi| ~ 3e-3 rad by then
 CART_CONFIG = ('--params-file', 'config/cart_pendulum_sim.yaml')
@@ -129,11 +130,10 @@ def planner_run(probe, ns, goal, **sim_parameters):
         pub = probe.publisher(PoseStamped, f'{ns}/goal_pose', timeout=20.0)
         probe.wait_for(lambda: odom and probe.node.count_publishers(f'{ns}/cmd_vel') > 0,
                        20.0, 'odometry and the planner')
-        pub.publish(goal_msg(*goal))
-        status = probe.wait_for(
-            lambda: (diagnostics_of(diagnostics, f'{ns}/planner') or {}).get('state')
-            in ('arrived', 'failed') and diagnostics_of(diagnostics, f'{ns}/planner'),
-            60.0, 'the planner to finish')
+        msg = goal_msg(*goal)
+        pub.publish(msg)
+        status = wait_answer(probe, diagnostics, f'{ns}/planner', msg, ('arrived', 'failed'),
+                             60.0, 'the planner to finish')
         # the last odometry: the planner's final zero command in force, and a lock-step
         # simulator then holding still (waiting for a command that does not come)
         probe.wait_for(lambda: (odom[-1].twist.twist.linear.x, odom[-1].twist.twist.angular.z)

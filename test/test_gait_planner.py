@@ -18,7 +18,9 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.nodes import msgs
-from rosutil import (NodeProcess, diagnostics_of, goal_msg, recent_diagnostics, run_to_exit,
+from nh_sim.nodes.goal_answers import stamp_text
+from rosutil import (NodeProcess, answer_to, diagnostics_of, goal_msg, recent_diagnostics,
+                     run_to_exit, wait_answer,
                      shipped_parameters, stamp_seconds, started)
 
 GOAL = (1.0, 0.3)
@@ -61,12 +63,10 @@ def test_shipped_pair_reaches_the_goal_and_stops(module_probe, planner_first):
         module_probe.wait_for(lambda: odom and (diagnostics_of(
             diagnostics, f'{ns}/gait_planner') or {}).get('plant_source')
             == f'from {ns}/roller_racer_sim', 30.0, 'the planner with the plant of the simulator')
-        module_probe.publisher(PoseStamped, f'{ns}/goal_pose').publish(goal_msg(*GOAL))
-        module_probe.wait_for(
-            lambda: diagnostics_of(diagnostics, f'{ns}/gait_planner')['state'] in DONE
-            or stamp_seconds(odom[-1]) > 60.0, 30.0, 'the racer to arrive',
-            progress=lambda: len(odom))
-        report = diagnostics_of(diagnostics, f'{ns}/gait_planner')
+        goal = goal_msg(*GOAL)
+        module_probe.publisher(PoseStamped, f'{ns}/goal_pose').publish(goal)
+        report = wait_answer(module_probe, diagnostics, f'{ns}/gait_planner', goal, DONE, 30.0,
+                             'the racer to arrive', progress=lambda: len(odom))
         # settled: two simulator reports in a row at one time (a lock-step simulator nobody
         # commands waits), and its newest measurements have come
         settled = module_probe.wait_for(
@@ -123,8 +123,10 @@ def test_no_flags_refuses_goals_then_hostile_inputs_leave_it_serving(module_prob
     def report():
         return diagnostics_of(diagnostics, f'{ns}/gait_planner')
 
-    goals.publish(goal_msg(*GOAL))  # wheel_damping 0 (the simulator's default): refused
-    module_probe.wait_for(lambda: report()['state'] == 'refused', 10.0, 'a refusal')
+    first = goal_msg(*GOAL)
+    goals.publish(first)  # wheel_damping 0 (the simulator's default): refused
+    wait_answer(module_probe, diagnostics, f'{ns}/gait_planner', first, ('refused',), 10.0,
+                'a refusal')
     assert 'wheel_damping' in report()['reason'] and report()['rejected_goals'] == '1'
     results = module_probe.set_parameters(f'{ns}/gait_planner', wheel_damping=-1.0)
     assert not results[0].successful
@@ -133,11 +135,19 @@ def test_no_flags_refuses_goals_then_hostile_inputs_leave_it_serving(module_prob
     results = module_probe.set_parameters(f'{ns}/gait_planner', phi_limit=3.0)
     assert not results[0].successful and 'jack-knife' in results[0].reason
     assert module_probe.set_parameters(f'{ns}/gait_planner', wheel_damping=0.1)[0].successful
-    for bad in (goal_msg(math.nan, 0.0), goal_msg(1e9, 0.0), goal_msg(1.0, 0.0, frame='map')):
+    bad_goals = (goal_msg(math.nan, 0.0), goal_msg(1e9, 0.0), goal_msg(1.0, 0.0, frame='map'))
+    for bad in bad_goals:
         goals.publish(bad)
     module_probe.wait_for(lambda: report()['rejected_goals'] == '4', 10.0, 'rejections')
-    goals.publish(goal_msg(*GOAL))
-    module_probe.wait_for(lambda: report()['state'] == 'steering', 10.0, 'steering')
+    for bad, reason in zip(bad_goals, ('non-finite', 'beyond', "frame 'map'")):
+        refusal = answer_to(diagnostics, f'{ns}/gait_planner', bad)  # each names its goal
+        assert reason in refusal['refused_goal_reason'], refusal
+        assert refusal['goal_stamp'] == stamp_text(first.header.stamp), refusal
+    taken = goal_msg(*GOAL)
+    goals.publish(taken)
+    wait_answer(module_probe, diagnostics, f'{ns}/gait_planner', taken, ('steering',), 10.0,
+                'steering')
+    assert report()['goal_sequence'] == '5', report()
     hostile = [measurement(1.0, x=math.nan), measurement(1.02, v=1e300),
                measurement(1.04, phi_dot=math.inf), measurement(1.06, names=('wheel',)),
                measurement(1.08, names=())]

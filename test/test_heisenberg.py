@@ -22,7 +22,7 @@ from std_srvs.srv import Trigger
 from nh_sim.control.tracking import drive_to_goal
 from nh_sim.models import HeisenbergSystem
 from nh_sim.simulation import Simulation
-from rosutil import diagnostics_of, goal_msg, stamp_seconds, started, stop_all
+from rosutil import diagnostics_of, goal_msg, stamp_seconds, started, stop_all, wait_answer
 
 MODEL = HeisenbergSystem()
 GOALS = [(0.0, 0.0, 0.5), (0.0, 0.0, -0.3), (1.0, 0.5, 0.6), (-0.5, 0.8, -0.3)]
@@ -178,10 +178,8 @@ def test_over_topics_in_lockstep_the_planner_steers_heisenberg_sim(probe):
         msg = goal_msg(goal[0], goal[1])
         msg.pose.position.z = goal[2]
         pub.publish(msg)
-        status = probe.wait_for(
-            lambda: (diagnostics_of(diagnostics, f'{ns}/planner') or {}).get('state')
-            in ('arrived', 'failed') and diagnostics_of(diagnostics, f'{ns}/planner'),
-            60.0, 'the planner to finish')
+        status = wait_answer(probe, diagnostics, f'{ns}/planner', msg, ('arrived', 'failed'),
+                             60.0, 'the planner to finish')
         # the last zero effort releases one more period: its odometry ends the run
         probe.wait_for(lambda: stamp_seconds(odom[-1]) >= times[-1] - 1e-9, 10.0, 'the end')
     finally:

@@ -22,7 +22,8 @@ from std_srvs.srv import Empty
 
 from nh_sim.control.steering import unicycle_flow
 from nh_sim.nodes import msgs
-from rosutil import NodeProcess, goal_msg, stamp_seconds, started, stop_all
+from nh_sim.nodes.goal_answers import stamp_text
+from rosutil import NodeProcess, answer_to, goal_msg, stamp_seconds, started, stop_all
 
 NS = '/test_planner'
 TOLERANCE = (0.005, 0.01)
@@ -62,12 +63,6 @@ def status_of(diagnostics, ns, since=0):
     return None
 
 
-def states_since(diagnostics, ns, since):
-    return [kv.value for array in diagnostics[since:] for status in array.status
-            if status.name == f'{ns}/planner: planner' for kv in status.values
-            if kv.key == 'state']
-
-
 class Topics:
     """The probe's view of one planner + simulator pair under ``ns``."""
 
@@ -96,14 +91,25 @@ class Topics:
         self.probe.wait_for(lambda: pose_of(self.odom[-1]) == pytest.approx(
             (state[0], state[1], state[2]), abs=1e-12), 5.0, 'the reset pose')
 
+    def answer(self, msg):
+        """The planner's newest status that answers the goal_pose ``msg`` (or None)."""
+        return answer_to(self.diagnostics, f'{self.ns}/planner: planner', msg)
+
+    def finished(self, msg, timeout, what):
+        """Wait for the final state of the planner's answer to ``msg``; that status."""
+        self.probe.wait_for(lambda: (self.answer(msg) or {}).get('state') in DONE, timeout,
+                            what)
+        return self.answer(msg)
+
     def drive_to(self, goal, timeout, msg=None):
-        """Send ``goal``; wait for a final state. Returns (status, commands since the goal)."""
-        first_command, first_status = len(self.commands), len(self.diagnostics)
+        """Send ``goal``; wait for the final state of its own answer (a status naming its
+        stamp: the previous goal's ``arrived``, still published, is not it). Returns
+        (status, commands since the goal)."""
+        first_command = len(self.commands)
         self.first_plan, self.first_odom = len(self.plans), len(self.odom)
-        self.goal_pub.publish(msg or goal_msg(*goal))
-        self.probe.wait_for(lambda: set(states_since(self.diagnostics, self.ns, first_status))
-                            & set(DONE), timeout, f'the planner to finish {goal}')
-        final = status_of(self.diagnostics, self.ns, first_status)
+        msg = msg or goal_msg(*goal)
+        self.goal_pub.publish(msg)
+        final = self.finished(msg, timeout, f'the planner to finish {goal}')
         assert final['callback_exceptions'] == '0', self.planner and self.planner.output()
         return final, self.commands[first_command:]
 
@@ -255,6 +261,54 @@ def test_sideways_move_and_preemption(quick, probe):
     quick.assert_arrived(sideways, status)
 
 
+def test_each_answer_names_its_own_goal(quick, probe):
+    """Issue 32's race: the planner republishes its answer to the goal before (once a
+    second) after a new goal is sent, so a client that takes the first ``arrived`` after
+    sending read the old goal's arrival as the new one's (CI failed so: 'arrived' 4.6e-5 m,
+    the disk at the start pose). The probe lets the planner's statuses about goal A queue
+    unread for two of its diagnostics periods, then sends B: the first final state it reads
+    after sending is A's ``arrived``; the answer naming B's stamp is B's own, one sequence
+    number later, and the disk is at B. Then two goals back to back (C pre-empted by D at
+    once): each status names the goal it answers, in order, and the last answer is D's."""
+    x, y, yaw = pose_of(quick.odom[-1])
+
+    def ahead(distance, turn=0.0):
+        return x + distance * math.cos(yaw), y + distance * math.sin(yaw), yaw + turn
+    goal_a = goal_msg(*ahead(0.2))
+    quick.goal_pub.publish(goal_a)
+    answer_a = quick.finished(goal_a, 15.0, 'goal A')
+    assert answer_a['state'] == 'arrived', answer_a
+    time.sleep(2.5)  # not a wait for a condition: unread statuses about A pile up meanwhile
+    since = len(quick.diagnostics)
+    goal_b = ahead(0.5, 0.3)
+    answer_b, _ = quick.drive_to(goal_b, 15.0)
+    quick.assert_arrived(goal_b, answer_b)
+    assert int(answer_b['goal_sequence']) == int(answer_a['goal_sequence']) + 1, answer_b
+    later = [{kv.key: kv.value for kv in status.values}
+             for array in quick.diagnostics[since:] for status in array.status
+             if status.name == f'{NS}/planner: planner']
+    first_final = next(v for v in later if v['state'] in DONE)
+    print(f"first final state read after sending B: {first_final['state']} naming goal "
+          f"{first_final['goal_sequence']} (B is {answer_b['goal_sequence']})")
+    sequences = [int(v['goal_sequence']) for v in later]
+    assert sequences == sorted(sequences), sequences
+    goal_c, goal_d = goal_msg(*ahead(0.8, 0.6)), goal_msg(*ahead(0.4, -0.2))
+    since = len(quick.diagnostics)
+    quick.goal_pub.publish(goal_c)
+    quick.goal_pub.publish(goal_d)
+    answer_d = quick.finished(goal_d, 15.0, 'goal D')
+    quick.assert_arrived(ahead(0.4, -0.2), answer_d)
+    named = [(v['goal_sequence'], v['goal_stamp']) for v in
+             ({kv.key: kv.value for kv in status.values}
+              for array in quick.diagnostics[since:] for status in array.status
+              if status.name == f'{NS}/planner: planner')]
+    stamps = {str(int(answer_b['goal_sequence']) + 1): stamp_text(goal_c.header.stamp),
+              str(int(answer_b['goal_sequence']) + 2): stamp_text(goal_d.header.stamp),
+              answer_b['goal_sequence']: answer_b['goal_stamp']}
+    assert all(stamps[sequence] == stamp for sequence, stamp in named), named
+    assert named[-1] == (answer_d['goal_sequence'], stamp_text(goal_d.header.stamp))
+
+
 def test_speed_limits_lengthen_the_horizon_or_refuse(quick, loop, probe):
     assert all(r.successful for r in probe.set_parameters(f'{NS}/planner', max_speed=0.1))
     try:
@@ -337,15 +391,12 @@ def test_shipped_configs_planner_first_goal_before_the_simulator(probe):
         topics = Topics(probe, '', planner)
         probe.wait_for(lambda: topics.status() is not None, 15.0, 'the planner')
         goal = (1.0, 0.5, 0.6)
-        first_status = len(topics.diagnostics)
-        topics.goal_pub.publish(goal_msg(*goal))
-        probe.wait_for(lambda: 'waiting_for_odom' in states_since(topics.diagnostics, '',
-                                                                  first_status),
+        msg = goal_msg(*goal)
+        topics.goal_pub.publish(msg)
+        probe.wait_for(lambda: (topics.answer(msg) or {}).get('state') == 'waiting_for_odom',
                        5.0, 'a planner waiting for odometry')
         sim = NodeProcess('disk_sim', '--params-file', 'config/disk_sim.yaml')
-        probe.wait_for(lambda: set(states_since(topics.diagnostics, '', first_status))
-                       & set(DONE), 25.0, 'arrival')
-        status = status_of(topics.diagnostics, '', first_status)
+        status = topics.finished(msg, 25.0, 'arrival')
         error = topics.assert_arrived(goal, status)
         print(f'config files, planner first: error {error[0]:.3e} m {error[1]:.3e} rad, '
               f"corrections {status['corrections']}")

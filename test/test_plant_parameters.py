@@ -23,7 +23,7 @@ from nh_sim.models import RollerRacer, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.lateness import WINDOW, Lateness
 from nh_sim.simulation import Simulation
-from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started
+from rosutil import NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started, wait_answer
 
 FAST = dict(lockstep=True, real_time_factor=0.0)
 
@@ -164,9 +164,10 @@ def test_effort_planner_drives_a_sleigh_made_heavier_at_run_time(module_probe, p
     assert module_probe.set_parameters(f'{ns}/sleigh_sim', mass=3.0)[0].successful
     report(module_probe, diagnostics, name, lambda r: 'mass=3 ' in r['plant_parameters'],
            what='the new mass')
-    module_probe.publisher(PoseStamped, f'{ns}/goal_pose').publish(goal_msg(1.0, 0.5, 0.6))
-    done = report(module_probe, diagnostics, name,
-                  lambda r: r['state'] in ('arrived', 'failed', 'refused'), 60.0, 'arrival')
+    goal = goal_msg(1.0, 0.5, 0.6)
+    module_probe.publisher(PoseStamped, f'{ns}/goal_pose').publish(goal)
+    done = wait_answer(module_probe, diagnostics, name, goal, ('arrived', 'failed', 'refused'),
+                       60.0, 'arrival')
     assert done['state'] == 'arrived', done
     assert float(done['final_position_error']) < 5e-3, done
 

@@ -12,7 +12,7 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control.tracking import PLANTS, computed_torque, drive_to_goal, measured
-from rosutil import diagnostics_of, goal_msg, stamp_seconds, started, stop_all
+from rosutil import goal_msg, stamp_seconds, started, stop_all, wait_answer
 
 GOAL = (1.0, 0.5, 0.6)
 TOLERANCE = (0.01, 0.02)  # m, rad: the issue's; the planner's default tolerance is tighter
@@ -102,11 +102,10 @@ def test_over_topics_in_lockstep_the_plant_reaches_the_goal_as_without_ros(probe
         pub = probe.publisher(PoseStamped, f'{ns}/goal_pose', timeout=60.0)
         probe.wait_for(lambda: odom and probe.node.count_publishers(f'{ns}/effort_cmd') > 0,
                        20.0, 'odometry and the planner')
-        pub.publish(goal_msg(*GOAL))
-        status = probe.wait_for(
-            lambda: (diagnostics_of(diagnostics, f'{ns}/planner') or {}).get('state')
-            in ('arrived', 'failed') and diagnostics_of(diagnostics, f'{ns}/planner'),
-            30.0, 'the planner to finish', progress=lambda: len(odom))
+        goal = goal_msg(*GOAL)
+        pub.publish(goal)
+        status = wait_answer(probe, diagnostics, f'{ns}/planner', goal, ('arrived', 'failed'),
+                             30.0, 'the planner to finish', progress=lambda: len(odom))
         final_stamp = LOOPS[plant][1][-1]  # lockstep: the sampled loop's last stamp
         probe.wait_for(lambda: stamp_seconds(odom[-1]) >= final_stamp - 1e-9, 30.0,
                        'the last odometry', progress=lambda: len(odom))

@@ -36,6 +36,7 @@ from std_msgs.msg import Float64MultiArray
 from nh_sim.control.gait import GaitSettings, GaitSteering
 from nh_sim.models import RollerRacer
 from nh_sim.nodes import msgs
+from nh_sim.nodes.goal_answers import GoalAnswers
 from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.lateness import Lateness
@@ -95,7 +96,8 @@ class GaitPlannerNode(GuardedNode):
                                       self._p['plant_node'], self._p['plant_source'],
                                       self._guard('plant parameters', self._on_plant_ready))
         self._lateness = Lateness(self._p['max_lateness'])
-        self._waiting_goal = None  # a goal that came before the plant was known
+        self._waiting_goal = None  # (goal, identity) that came before the plant was known
+        self._goals = GoalAnswers()
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._latest = {}  # topic -> (stamp ns, message)
         self._last_stamp = 0
@@ -173,8 +175,8 @@ class GaitPlannerNode(GuardedNode):
                 if self._steering.active:
                     self._steering.refuse(f'the plant {plant.source}: {problem}')
         if self._waiting_goal is not None:
-            goal, self._waiting_goal = self._waiting_goal, None
-            self._set_goal(goal)
+            waiting, self._waiting_goal = self._waiting_goal, None
+            self._set_goal(*waiting)
 
     # --- inputs ---------------------------------------------------------------------
 
@@ -243,18 +245,27 @@ class GaitPlannerNode(GuardedNode):
         self._lateness.answered(stamp, horizon)
 
     def _on_goal(self, msg: PoseStamped) -> None:
+        identity = self._goals.receive(msg)
         position = msg.pose.position
         problem = goal_problem(msg, self._p['odom_frame_id'])
         goal = (position.x, position.y)  # the orientation is not steered: not read
         self._plant.ask()
-        if problem is None and (not self._plant.ready or self._plant.pending):
-            self._waiting_goal = goal  # taken with the plant, at the next measurement
+        if problem is not None:
+            self._rejected_goals += 1
+            self._goals.refuse(identity, problem)
+            self.get_logger().warning(f'rejected goal_pose: {problem}')
+            self._publish_diagnostics()  # the refusal is the answer: said at once
+        elif not self._plant.ready or self._plant.pending:
+            self._waiting_goal = (goal, identity)  # taken with the plant, at the next measurement
             self.get_logger().info(f'goal ({goal[0]:.4g}, {goal[1]:.4g}) waits for the plant')
-            return
-        self._set_goal(goal, problem)
+        else:
+            self._set_goal(goal, identity)
 
-    def _set_goal(self, goal, problem: str | None = None) -> None:
-        problem = problem or self._steering.set_goal(goal)
+    def _set_goal(self, goal, identity) -> None:
+        """Take ``goal``: the state answers it from now on (``refused`` if the steering
+        cannot serve it on the plant in force)."""
+        self._goals.take(identity)
+        problem = self._steering.set_goal(goal)
         if problem is not None:
             self._rejected_goals += 1
             self.get_logger().warning(f'rejected goal_pose: {problem}')
@@ -290,7 +301,7 @@ class GaitPlannerNode(GuardedNode):
             'plan_horizon': f'{self._p["plan_horizon"]:g}',
             'ignored_measurements': str(self._ignored),
             'callback_exceptions': str(self.callback_exception_count),
-        } | self._plant.report() | self._lateness.report()
+        } | self._goals.report() | self._plant.report() | self._lateness.report()
         if s.held:
             status.message += (f'; not keeping up (answers {self._lateness.mean:.3g} s late): '
                                f'gait stopped, handlebar held')

@@ -31,6 +31,7 @@ from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import steering, tracking
 from nh_sim.nodes import msgs
+from nh_sim.nodes.goal_answers import GoalAnswers
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
@@ -157,6 +158,8 @@ class PlannerNode(GuardedNode):
         self._ignored_odom = 0
         self._plans_published = 0
         self._reported_state = None
+        self._goals = GoalAnswers()
+        self._reported_goal = self._goals.answering
         self._last_stamp = 0.0
         self._path = Path()
         self._path.header.frame_id = self._p['odom_frame_id']
@@ -274,6 +277,7 @@ class PlannerNode(GuardedNode):
                       msgs.stamp_ns(msg))
 
     def _on_goal(self, msg: PoseStamped) -> None:
+        goal = self._goals.receive(msg)
         position = msg.pose.position
         yaw = yaw_of(msg.pose.orientation)
         problem = goal_problem(msg, self._p['odom_frame_id'], yaw)
@@ -282,8 +286,11 @@ class PlannerNode(GuardedNode):
             yaw = position.z  # the goal (x, y, z): the orientation is not steered
         if problem is not None:
             self._rejected_goals += 1
+            self._goals.refuse(goal, problem)
             self.get_logger().warning(f'rejected goal_pose: {problem}')
+            self._publish_diagnostics()  # the refusal is the answer: said at once
             return
+        self._goals.take(goal)
         self._plant_parameters.ask()
         controller = self._tracking if self._effort else self._steering
         self._act(controller.set_goal((position.x, position.y, yaw), self._heard()))
@@ -306,7 +313,8 @@ class PlannerNode(GuardedNode):
         if self._steering.plans_made != self._plans_published:
             self._plans_published = self._steering.plans_made
             self._publish_plan()
-        if self._steering.state != self._reported_state:
+        if self._steering.state != self._reported_state \
+                or self._goals.answering != self._reported_goal:
             self._publish_diagnostics()
 
     def _publish_plan(self) -> None:
@@ -327,7 +335,7 @@ class PlannerNode(GuardedNode):
 
     def _publish_diagnostics(self) -> None:
         s = self._steering
-        self._reported_state = s.state
+        self._reported_state, self._reported_goal = s.state, self._goals.answering
         failed = s.state in ('failed', 'refused', 'abandoned')
         status = DiagnosticStatus(name=f'{self.get_fully_qualified_name()}: planner',
                                   level=DiagnosticStatus.WARN if failed else DiagnosticStatus.OK,
@@ -348,7 +356,7 @@ class PlannerNode(GuardedNode):
             'time_base_restarts': str(s.time_base_restarts),
             'callback_exceptions': str(self.callback_exception_count),
             'actuation': self._p['actuation'],
-        } | self._lateness.report()
+        } | self._goals.report() | self._lateness.report()
         if self._effort:
             t = self._tracking
             values |= {'plant': self._p['plant'],

@@ -142,6 +142,7 @@ class StabiliserNode(GuardedNode):
 
     def __init__(self, node_name: str = 'stabiliser', **kwargs) -> None:
         super().__init__(node_name, **kwargs)
+        self._revision = 0  # the laws designed so far: the one in force is named by it
         system = declare(self, SPECS[:1])['system']
         self._model_class = SYSTEMS[system]
         self._topics = ('odom', 'joint_states') if system == 'satellite' else ('joint_states',)
@@ -193,6 +194,7 @@ class StabiliserNode(GuardedNode):
         except shaping.GainError as error:
             return error.name, str(error)
         self._values, self._model, self._law = values, model, law
+        self._revision += 1
         self._period_ns = round(1e9 / values['control_rate'])
         self._hold = None  # (stamp of the last evaluation of the law, its effort)
         return None
@@ -430,6 +432,7 @@ class StabiliserNode(GuardedNode):
         last = self._last_stamp
         values = {
             'law': self._values['law'],
+            'law_revision': str(self._revision),
             'acting': str(acting),
             'reason': self._reason or '',
             'last_effort': ' '.join(f'{u:.9g}' for u in self._effort),
