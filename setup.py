@@ -40,7 +40,6 @@ setup(
     maintainer_email='nh_sim@example.org',
     description='Simulators and controllers for nonholonomic systems (Bloch, ch. 1) on ROS 2',
     license='Apache-2.0',
-    tests_require=['pytest'],
     entry_points={
         'console_scripts': [f'{name} = nh_sim.main:{name}' for name in executables],
     },

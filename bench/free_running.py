@@ -80,8 +80,8 @@ def gait(probe, ns, rtf):
 def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf):
     joints = probe.listen(JointState, f'{ns}/joint_states')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
-    procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', '--params-file', config,
-                         *PLANS),
+    settings = ('--params-file', config) if config.endswith('.yaml') else ('-p', config)
+    procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', *settings, *PLANS),
              NodeProcess(*sim_args, '-r', f'__ns:={ns}', '-p', 'lockstep:=false',
                          '-p', f'real_time_factor:={rtf}', '-p', 'paused:=true')]
     try:  # started paused, run once the stabiliser has the plant: the loop, not the start-up
@@ -107,6 +107,14 @@ def cart(probe, ns, rtf):
     return 'cart: ' + _stabilised(probe, ns, ('cart_pendulum_sim', '--params-file',
                                               'config/cart_pendulum_sim.yaml'),
                                   'config/stabiliser.yaml', 1, 20.0, rtf)
+
+
+def cart_no_flags(probe, ns, rtf):
+    """Issue 32's start: no params files, only the state and the law (the pendulum fell so
+    once on a loaded machine)."""
+    return 'cart (no flags): ' + _stabilised(
+        probe, ns, ('cart_pendulum_sim', '-p', 'initial_state:=[0.0, 0.5, 0.0, 0.0]'),
+        'law:=full', 1, 20.0, rtf)
 
 
 def unicycle(probe, ns, rtf):
@@ -150,7 +158,8 @@ def main() -> None:
         PLANS.extend(['-p', f'plan_horizon:={args.plan_horizon}'])
     rclpy.init()
     probe = Probe(rclpy.get_default_context())
-    cases = {'gait': gait, 'cart': cart, 'unicycle': unicycle, 'planner': planner}
+    cases = {'gait': gait, 'cart': cart, 'cart_no_flags': cart_no_flags, 'unicycle': unicycle,
+             'planner': planner}
     try:
         for run in range(args.runs):
             for case in args.cases:

@@ -9,12 +9,13 @@ the module and reused; each test sets the parameters it needs.
 """
 
 import math
+import re
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
@@ -258,6 +259,28 @@ def test_a_stamp_going_back_is_a_new_run_and_drops_the_hold(cart):
     assert restarted == pytest.approx(expected_effort([0, 0.2, 0, 0]))
     assert cart.answer(joints(phi=0.1)) == restarted  # the new run's hold
     cart.stamp = 10 * 10**9  # later tests go on from here
+
+
+def test_answers_later_than_the_law_s_delay_margin_are_an_error_at_once(cart):
+    """Issue 32: a stabiliser falling behind says so before the pendulum is lost. Its
+    measurements 0.21 s apart (answers 0.2 s late at 100 Hz) are past the full law's delay
+    margin, 0.1 s at 100 Hz (test/test_delay_margin.py: lost two periods past it): the
+    status is an ERROR naming the lateness and the margin, published with the answer that
+    crossed it; in time again, it clears."""
+    for _ in range(2):  # the period
+        cart.answer(joints(phi=0.01))
+    assert cart.status()['delay_margin'] == '0.1'
+    for _ in range(12):
+        cart.answer(joints(phi=0.01), stamp=cart.stamp + 21 * PERIOD_NS)
+    status = cart.status()
+    assert status['_level'] == DiagnosticStatus.ERROR, status
+    # (0.2 s, or 0.21 where an earlier test's stamps 3 ns apart set the smallest gap)
+    assert re.search(r'falling behind: 0\.21? s late, the law cannot hold \(delay margin '
+                     r'0\.1 s\)', status['_message']), status
+    for _ in range(12):
+        cart.answer(joints(phi=0.01))
+    status = cart.status()
+    assert status['_level'] != DiagnosticStatus.ERROR and 'falling' not in status['_message']
 
 
 @pytest.mark.parametrize('bad, why', [

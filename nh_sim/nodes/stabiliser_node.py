@@ -45,6 +45,7 @@ from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import energy_shaping as shaping
 from nh_sim.control.closed_loop import held_feedback
+from nh_sim.control.delay_margin import law_delay_margin
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
@@ -99,6 +100,15 @@ SPECS = [
          'I (I + m R^2) wheel_rate^2 / J)', -1e6, 1e6),
 ]
 GAIN_PARAMETERS = {'gain': 'rotor_gain'}  # the law's field -> the parameter, where they differ
+# the state each system's law holds (from the parameters) and the coordinates of the loop it
+# closes there (nh_sim.control.delay_margin): the cart at rest under the upright pendulum;
+# the satellite spinning about its middle axis; the unicycle upright at its wheel rate
+EQUILIBRIA = {
+    'cart_pendulum': (lambda values: np.zeros(4), (0, 1, 2, 3)),
+    'satellite': (lambda values: np.array([1.0, 0, 0, 0, 0, values['spin_rate'], 0, 0, 0]),
+                  (4, 5, 6, 8)),
+    'unicycle_rotor': (lambda values: np.eye(10)[8] * values['wheel_rate'], (0, 6, 7, 8, 9)),
+}
 
 
 def make_law(model, values):
@@ -143,6 +153,8 @@ class StabiliserNode(GuardedNode):
     def __init__(self, node_name: str = 'stabiliser', **kwargs) -> None:
         super().__init__(node_name, **kwargs)
         self._revision = 0  # the laws designed so far: the one in force is named by it
+        self._margin = (None, None)  # ((revision, period), the law's delay margin) computed
+        self._cannot_hold = False  # whether the answers are later than the margin
         system = declare(self, SPECS[:1])['system']
         self._model_class = SYSTEMS[system]
         self._topics = ('odom', 'joint_states') if system == 'satellite' else ('joint_states',)
@@ -398,6 +410,37 @@ class StabiliserNode(GuardedNode):
         self._last_stamp, self._heard = stamp, heard
         self._effort, self._reason = effort, reason
         self._report(reason)
+        margin = self._delay_margin()
+        cannot_hold = margin is not None and self._lateness.uncovered > margin
+        if cannot_hold != self._cannot_hold:
+            self._cannot_hold = cannot_hold
+            if cannot_hold:
+                self.get_logger().error(self._falling_behind(margin))
+            self._publish_diagnostics()  # at once: before the plant is lost
+
+    def _delay_margin(self) -> float | None:
+        """The lateness the law in force holds near its equilibrium at the sampling period
+        seen (the publish period, or the hold of control_rate if longer), s; None while no
+        period is known, for law off, or where the law is only marginally stable there
+        (:func:`~nh_sim.control.delay_margin.law_delay_margin`; computed once per law and
+        period)."""
+        period = max(self._lateness.period, 1.0 / self._values['control_rate'])
+        key = (self._revision, period)
+        if self._law is None or not math.isfinite(period):
+            return None
+        if self._margin[0] != key:
+            state, coordinates = EQUILIBRIA[self._values['system']]
+            try:
+                margin = law_delay_margin(self._model, self._law, state(self._values),
+                                          coordinates, period)
+            except (ArithmeticError, ValueError, np.linalg.LinAlgError):
+                margin = None
+            self._margin = (key, margin)
+        return self._margin[1]
+
+    def _falling_behind(self, margin: float) -> str:
+        return (f'falling behind: {self._lateness.uncovered:.3g} s late, the law cannot hold '
+                f'(delay margin {margin:.3g} s)')
 
     def _report(self, reason: str | None) -> None:
         """Log when the reason for not acting (or acting) changes, each kind at most once per
@@ -426,7 +469,11 @@ class StabiliserNode(GuardedNode):
         else:
             status.level = DiagnosticStatus.WARN
         status.message = 'acting' if acting else f'not acting: {self._reason}'
-        if not self._lateness.keeping_up:
+        margin = self._delay_margin()
+        if self._cannot_hold:
+            status.level = DiagnosticStatus.ERROR
+            status.message += f'; {self._falling_behind(margin)}'
+        elif not self._lateness.keeping_up:
             status.message += (f'; not keeping up: answers {self._lateness.mean:.3g} s late '
                                f'(max_lateness {self._lateness.bound:g} s)')
         last = self._last_stamp
@@ -441,6 +488,7 @@ class StabiliserNode(GuardedNode):
             'answered_with_plans': str(self._plans.count),
             'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
+            'delay_margin': 'none' if margin is None else f'{margin:.6g}',
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)

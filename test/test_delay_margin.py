@@ -1,0 +1,76 @@
+"""The delay margin of a sampled law (nh_sim.control.delay_margin) against the motion it
+predicts: the cart–pendulum under its full controlled-Lagrangian law and its LQR, sampled at
+100 Hz, answers held d periods late. The nonlinear plant (Simulation, RK4 at 1 ms) from
+0.05 rad is caught when d is within the margin and lost (or swinging ever wider) when d
+is two periods past it: the linear prediction holds for the plant itself."""
+
+from collections import deque
+
+import numpy as np
+import pytest
+
+from nh_sim.control.closed_loop import feedback
+from nh_sim.control.delay_margin import delay_margin, law_delay_margin, spectral_radius, \
+    sampled
+from nh_sim.models import CartPendulum
+from nh_sim.nodes.stabiliser_node import EQUILIBRIA, SPECS, SYSTEMS, make_law
+from nh_sim.simulation import Simulation
+
+DEFAULTS = {spec.name: spec.default for spec in SPECS} | {'system': 'cart_pendulum'}
+PERIOD = 0.01  # s: the stabiliser's 100 Hz
+
+
+def delayed_run(law, delay: int, seconds: float = 8.0):
+    """|phi| over the last second of a run with every answer ``delay`` periods late."""
+    sim = Simulation(CartPendulum(), 'dynamic', 0.001, [0.0, 0.05, 0.0, 0.0])
+    in_flight = deque([0.0] * delay)
+    angles = []
+    for _ in range(int(round(seconds / PERIOD))):
+        in_flight.append(feedback(law, sim.state, 50.0)[0])
+        sim.command = [in_flight.popleft()]
+        for _ in range(10):
+            sim.step()
+        angles.append(abs(sim.state[1]) if sim.fault is None else np.pi)
+    return max(angles[-int(1.0 / PERIOD):])
+
+
+@pytest.mark.parametrize('name', ['full', 'lqr'])
+def test_within_the_margin_the_pendulum_is_caught_and_past_it_lost(name):
+    law = make_law(CartPendulum(), DEFAULTS | {'law': name})
+    margin = law_delay_margin(CartPendulum(), law, np.zeros(4), (0, 1, 2, 3), PERIOD)
+    periods = round(margin / PERIOD)
+    assert 2 <= periods < 64, margin
+    assert delayed_run(law, periods - 1) < 0.01
+    assert delayed_run(law, periods + 2) > 0.05
+
+
+def test_a_marginally_stable_law_has_no_margin_and_neutral_directions_do_not_count():
+    kinetic = make_law(CartPendulum(), DEFAULTS | {'law': 'kinetic'})
+    assert law_delay_margin(CartPendulum(), kinetic, np.zeros(4), (0, 1, 2, 3), PERIOD) is None
+    # x'' = u under u = -x - x' is stable; a drifting coordinate beside it (y' = 0) keeps
+    # an eigenvalue at 1 for every delay and changes nothing
+    a = np.array([[0.0, 1.0], [0.0, 0.0]])
+    b = np.array([[0.0], [1.0]])
+    gain = np.array([[-1.0, -1.0]])
+    alone = delay_margin(a, b, gain, 0.1)
+    a3 = np.zeros((3, 3))
+    a3[:2, :2] = a
+    with_drift = delay_margin(a3, np.vstack([b, [[0.0]]]), np.hstack([gain, [[0.0]]]), 0.1)
+    assert alone == with_drift and alone is not None and alone > 0
+    a_h, b_h = sampled(a, b, 0.1)
+    assert spectral_radius(a_h, b_h, gain, round(alone / 0.1)) < 1.0
+    assert spectral_radius(a_h, b_h, gain, round(alone / 0.1) + 1) >= 1.0
+
+
+@pytest.mark.parametrize('system', next(s.choices for s in SPECS if s.name == 'system'))
+def test_each_system_s_law_holds_its_equilibrium_there(system):
+    """What the stabiliser takes the margin about is a rest point of the loop: the rates of
+    its coordinates vanish there and so does the law's answer (every law that acts)."""
+    model = SYSTEMS[system]()
+    state, coordinates = EQUILIBRIA[system]
+    x = state(DEFAULTS)
+    rates = np.array(model.rates(list(x), [0.0] * len(model.input_names)))
+    assert np.abs(rates[list(coordinates)]).max() < 1e-12
+    for name in ('kinetic', 'full', 'lqr'):
+        law = make_law(model, DEFAULTS | {'system': system, 'law': name})
+        assert np.abs(np.atleast_1d(law(x))).max() < 1e-12, name
