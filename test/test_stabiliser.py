@@ -132,7 +132,8 @@ def cart(driven):
     """The driven cart-pendulum stabiliser with the default law, gains and rate (no hold)."""
     driver = driven[0][CART_NS]
     assert driver.set(**{name: DEFAULTS[name] for name in (
-        'control_rate', 'max_effort', 'kappa', 'rho', 'epsilon', 'damping', 'law')}).successful
+        'control_rate', 'max_effort', 'kappa', 'kappa_margin', 'rho', 'epsilon', 'damping',
+        'law')}).successful
     return driver
 
 
@@ -259,6 +260,26 @@ def test_a_stamp_going_back_is_a_new_run_and_drops_the_hold(cart):
     assert restarted == pytest.approx(expected_effort([0, 0.2, 0, 0]))
     assert cart.answer(joints(phi=0.1)) == restarted  # the new run's hold
     cart.stamp = 10 * 10**9  # later tests go on from here
+
+
+def test_kappa_as_a_margin_over_its_bound_follows_the_plant(cart):
+    """Issue 32: kappa_margin 2 is κ = 2 M/m on every plant: 20 for the default cart
+    (M/m = 10), 40 once the cart is 2 kg, where the explicit κ = 20 is refused."""
+    try:
+        assert cart.set(kappa_margin=2.0).successful
+        answer = cart.answer(joints(phi=0.2))
+        assert cart.status()['gains_in_force'] == 'kappa=20'
+        assert answer == pytest.approx(expected_effort([0, 0.2, 0, 0], kappa=20.0))
+        assert cart.set(cart_mass=2.0).successful
+        answer = cart.answer(joints(phi=0.2))
+        assert cart.status()['gains_in_force'] == 'kappa=40'
+        law = make_law(CartPendulum(cart_mass=2.0), DEFAULTS | {'kappa': 40.0})
+        assert answer == pytest.approx(feedback(law, np.array([0, 0.2, 0, 0]), 50.0)[0])
+        refused = cart.set(kappa_margin=0.0)
+        assert not refused.successful and 'must exceed' in refused.reason, refused
+        assert 'must be 0 (off) or > 1' in cart.set(kappa_margin=1.0).reason
+    finally:
+        assert cart.set(cart_mass=1.0, kappa_margin=0.0).successful
 
 
 def test_answers_later_than_the_law_s_delay_margin_are_an_error_at_once(cart):

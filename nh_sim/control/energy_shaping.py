@@ -72,12 +72,18 @@ class CartPendulumShaping:
     epsilon: float = 0.0
     damping: float = 0.0
 
+    @staticmethod
+    def kappa_bound(model: CartPendulum) -> float:
+        """κ must exceed αγ/β² − 1 (= M/m) to stabilise (Bloch–Leonard–Marsden 2000)."""
+        alpha, beta, gamma, _ = model.constants
+        return alpha * gamma / beta**2 - 1
+
     def __post_init__(self):
-        alpha, beta, gamma, _ = self.model.constants
+        bound = self.kappa_bound(self.model)
         # (a relative margin: at κ = M/m within rounding the domain |φ| < max_angle is empty)
-        if not self.kappa > (alpha * gamma / beta**2 - 1) * (1 + 1e-9):
+        if not self.kappa > bound * (1 + 1e-9):
             raise GainError('kappa', f'kappa = {self.kappa} must exceed alpha gamma / beta^2 - 1'
-                            f' = {alpha * gamma / beta**2 - 1:.6g} (M/m) to stabilise')
+                            f' = {bound:.6g} (M/m) to stabilise')
         if not abs(self.rho) > 0:
             raise GainError('rho', f'rho must be non-zero, got {self.rho}')
 
@@ -185,10 +191,14 @@ class SatelliteShaping:
         l1, l2, _ = self.model.lambdas
         return 1.0 / l2 - 1.0 / l1
 
+    @staticmethod
+    def gain_bound(model: SatelliteRotor) -> float:
+        """k must exceed 1 − I3/λ2 for the middle-axis spin to be stable."""
+        return 1.0 - model.inertia_3 / model.lambdas[1]
+
     @property
     def min_gain(self) -> float:
-        """k must exceed 1 − I3/λ2 for the middle-axis spin to be stable."""
-        return 1.0 - self.model.inertia_3 / self.model.lambdas[1]
+        return self.gain_bound(self.model)
 
     @classmethod
     def stabilising(cls, model: SatelliteRotor, gain: float,

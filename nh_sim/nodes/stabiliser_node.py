@@ -82,12 +82,20 @@ SPECS = [
          '0: effort_cmd only', 0.0, 10.0),
     Spec('measurement_timeout', 0.5, 'satellite: odom and joint_states further apart than '
          'this (s, stamp time) are not paired; the answer is zero', 0.001, 60.0),
-    Spec('kappa', 20.0, 'cart-pendulum kinetic shaping gain (> M/m)', 0.0, 1e6),
+    Spec('kappa', 20.0, 'cart-pendulum kinetic shaping gain (> M/m); used while kappa_margin '
+         'is 0', 0.0, 1e6),
+    Spec('kappa_margin', 0.0, 'cart-pendulum: kappa as this multiple of its bound M/m, '
+         're-derived whenever the plant changes (> 1); 0: kappa as given', 0.0, 1e6,
+         check=lambda v: None if v == 0 or v > 1 else 'must be 0 (off) or > 1'),
     Spec('rho', -0.1, 'cart-pendulum kinetic shaping rho (< 0 for the full law)', -1e6, 1e6),
     Spec('epsilon', -0.5, 'cart-pendulum potential shaping gain (< 0 for the full law)',
          -1e6, 1e6),
     Spec('damping', 5.0, 'dissipation gain of the full law (> 0)', 0.0, 1e6),
-    Spec('rotor_gain', 0.8, 'satellite rotor law gain k (> 1 - I3/lambda2)', -1e6, 1e6),
+    Spec('rotor_gain', 0.8, 'satellite rotor law gain k (> 1 - I3/lambda2); used while '
+         'rotor_gain_margin is 0', -1e6, 1e6),
+    Spec('rotor_gain_margin', 0.0, 'satellite: the rotor gain as this multiple of its bound '
+         '1 - I3/lambda2, re-derived whenever the plant changes (> 1); 0: rotor_gain as given',
+         0.0, 1e6, check=lambda v: None if v == 0 or v > 1 else 'must be 0 (off) or > 1'),
     Spec('spin_rate', 1.0, 'satellite middle-axis spin rate the LQR is designed for (rad/s)',
          -1e3, 1e3),
     Spec('wheel_rate', 1.65, 'unicycle: the wheel rate the law holds and is designed for '
@@ -111,12 +119,26 @@ EQUILIBRIA = {
 }
 
 
+def gains_in_force(model, values) -> dict:
+    """``values`` with the gains given as margins over their plant-dependent bounds made
+    absolute for ``model``: κ = kappa_margin × M/m, k = rotor_gain_margin × (1 − I3/λ2)."""
+    if isinstance(model, CartPendulum) and values.get('kappa_margin'):
+        return values | {'kappa': values['kappa_margin']
+                         * shaping.CartPendulumShaping.kappa_bound(model)}
+    if isinstance(model, SatelliteRotor) and values.get('rotor_gain_margin'):
+        return values | {'rotor_gain': values['rotor_gain_margin']
+                         * shaping.SatelliteShaping.gain_bound(model)}
+    return values
+
+
 def make_law(model, values):
-    """The feedback x -> u of ``values['law']`` for ``model`` (None for off).
+    """The feedback x -> u of ``values['law']`` for ``model`` (None for off), its gains
+    given absolutely or as margins over their bounds (:func:`gains_in_force`).
 
     Raises :class:`~nh_sim.control.energy_shaping.GainError` naming the parameter
     (``name``) when the gains do not stabilise.
     """
+    values = gains_in_force(model, values)
     law = values['law']
     try:
         if law == 'off':
@@ -438,6 +460,13 @@ class StabiliserNode(GuardedNode):
             self._margin = (key, margin)
         return self._margin[1]
 
+    def _gains_in_force(self) -> str:
+        """The gains with plant-dependent bounds as the law in force uses them."""
+        values = gains_in_force(self._model, self._values)
+        names = {CartPendulum: ('kappa',), SatelliteRotor: ('rotor_gain',)}
+        return ' '.join(f'{name}={values[name]:.9g}'
+                        for name in names.get(self._model_class, ()))
+
     def _falling_behind(self, margin: float) -> str:
         return (f'falling behind: {self._lateness.uncovered:.3g} s late, the law cannot hold '
                 f'(delay margin {margin:.3g} s)')
@@ -489,6 +518,7 @@ class StabiliserNode(GuardedNode):
             'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
             'delay_margin': 'none' if margin is None else f'{margin:.6g}',
+            'gains_in_force': self._gains_in_force(),
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
