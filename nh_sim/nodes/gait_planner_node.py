@@ -103,7 +103,7 @@ class GaitPlannerNode(GuardedNode):
         self._last_stamp = 0
         self._rejected_goals = 0
         self._ignored = 0
-        self._reported_state = None
+        self._reported_state = None  # (state, held) published last
         self._pub = self.create_publisher(Float64MultiArray, 'effort_cmd', QOS)
         self._plans = PlanAnswers(self, RollerRacer.input_names, self._lateness)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
@@ -225,7 +225,7 @@ class GaitPlannerNode(GuardedNode):
             self._pub.publish(Float64MultiArray(data=[float(effort)]))
             self._lateness.answered(stamp)
             self._plans.forget()
-        if self._steering.state != self._reported_state:
+        if (self._steering.state, self._steering.held) != self._reported_state:
             self._publish_diagnostics()
 
     def _answer_plan(self, stamp: int, state, steering: GaitSteering, points: int,
@@ -277,7 +277,7 @@ class GaitPlannerNode(GuardedNode):
 
     def _publish_diagnostics(self) -> None:
         s = self._steering
-        self._reported_state = s.state
+        self._reported_state = (s.state, s.held)
         level = DiagnosticStatus.WARN if s.state in ('failed', 'refused') else DiagnosticStatus.OK
         status = DiagnosticStatus(name=f'{self.get_fully_qualified_name()}: gait_planner',
                                   level=level, message=s.state, hardware_id='roller_racer')
