@@ -12,7 +12,7 @@ import pytest
 from nh_sim.control.closed_loop import feedback
 from nh_sim.control.delay_margin import delay_margin, law_delay_margin, spectral_radius, \
     sampled
-from nh_sim.models import CartPendulum
+from nh_sim.models import CartPendulum, UnicycleRotor
 from nh_sim.nodes.stabiliser_node import EQUILIBRIA, SPECS, SYSTEMS, make_law
 from nh_sim.simulation import Simulation
 
@@ -20,18 +20,20 @@ DEFAULTS = {spec.name: spec.default for spec in SPECS} | {'system': 'cart_pendul
 PERIOD = 0.01  # s: the stabiliser's 100 Hz
 
 
-def delayed_run(law, delay: int, seconds: float = 8.0):
-    """|phi| over the last second of a run with every answer ``delay`` periods late."""
-    sim = Simulation(CartPendulum(), 'dynamic', 0.001, [0.0, 0.05, 0.0, 0.0])
-    in_flight = deque([0.0] * delay)
+def delayed_run(model, law, start, angle: int, delay: int, period: float,
+                seconds: float = 8.0):
+    """|state[angle]| over the last second of a run from ``start`` with every answer of
+    ``law`` held ``delay`` periods late (RK4 at 1 ms, zero-order hold of ``period``)."""
+    sim = Simulation(model, 'dynamic', 0.001, start)
+    in_flight = deque([np.zeros(len(model.input_names))] * delay)
     angles = []
-    for _ in range(int(round(seconds / PERIOD))):
-        in_flight.append(feedback(law, sim.state, 50.0)[0])
-        sim.command = [in_flight.popleft()]
-        for _ in range(10):
+    for _ in range(int(round(seconds / period))):
+        in_flight.append(np.atleast_1d(feedback(law, sim.state, 50.0)[0]))
+        sim.command = in_flight.popleft()
+        for _ in range(int(round(period / 0.001))):
             sim.step()
-        angles.append(abs(sim.state[1]) if sim.fault is None else np.pi)
-    return max(angles[-int(1.0 / PERIOD):])
+        angles.append(abs(sim.state[angle]) if sim.fault is None else np.pi)
+    return max(angles[-int(1.0 / period):])
 
 
 @pytest.mark.parametrize('name', ['full', 'lqr'])
@@ -40,8 +42,25 @@ def test_within_the_margin_the_pendulum_is_caught_and_past_it_lost(name):
     margin = law_delay_margin(CartPendulum(), law, np.zeros(4), (0, 1, 2, 3), PERIOD)
     periods = round(margin / PERIOD)
     assert 2 <= periods < 64, margin
-    assert delayed_run(law, periods - 1) < 0.01
-    assert delayed_run(law, periods + 2) > 0.05
+    start = [0.0, 0.05, 0.0, 0.0]
+    assert delayed_run(CartPendulum(), law, start, 1, periods - 1, PERIOD) < 0.01
+    assert delayed_run(CartPendulum(), law, start, 1, periods + 2, PERIOD) > 0.05
+
+
+@pytest.mark.parametrize('name', ['full', 'lqr'])
+def test_the_unicycle_within_its_margin_is_held_and_past_it_falls(name):
+    """The same for the unicycle with rotor at 50 Hz, upright at its wheel rate, from a
+    tilt of 0.02 rad: its loop (tilt, rates) leaves heading and position alone."""
+    model, period = UnicycleRotor(), 0.02
+    values = DEFAULTS | {'system': 'unicycle_rotor', 'law': name}
+    law = make_law(model, values)
+    state, coordinates = EQUILIBRIA['unicycle_rotor']
+    margin = law_delay_margin(model, law, state(values), coordinates, period)
+    periods = round(margin / period)
+    assert 1 <= periods < 64, margin
+    start = state(values) + np.eye(10)[0] * 0.02
+    assert delayed_run(model, law, start, 0, periods - 1, period) < 0.02
+    assert delayed_run(model, law, start, 0, periods + 2, period) > 0.02
 
 
 def test_a_marginally_stable_law_has_no_margin_and_neutral_directions_do_not_count():
