@@ -18,7 +18,7 @@ from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.nodes.guarded import destroy_nodes
-from nh_sim.nodes.parameters import ParameterError
+from nh_sim.nodes.parameters import ParameterError, mixed_lists_as_doubles, unknown_overrides
 
 
 STOP_LATENCY = 0.1  # s: at most this long from SIGINT/SIGTERM to the end of the spin
@@ -61,16 +61,21 @@ def run_node(executable: str, make_node, args=None) -> int:
     Once spinning, the node's callbacks guard themselves (:mod:`nh_sim.nodes.guarded`).
     SIGINT (Ctrl-C) and SIGTERM end it alike with exit code 0, also while it starts
     (:class:`StopRequest`), and every node made is destroyed before rclpy shuts down,
-    also one whose constructor raised.
+    also one whose constructor raised. An override naming no parameter of the node is
+    said once with the nearest name (:func:`~nh_sim.nodes.parameters.unknown_overrides`),
+    and a ``-p`` list mixing integers and floats is taken as doubles.
     """
     faulthandler.enable()  # a crash in native code still says where (stderr)
     stop = StopRequest()
     node, executor = None, None
     try:
         try:
-            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+            rclpy.init(args=mixed_lists_as_doubles(sys.argv if args is None else args),
+                       signal_handler_options=SignalHandlerOptions.NO)
             executor = SingleThreadedExecutor()
             node = make_node(executable)
+            for text in unknown_overrides(node):
+                node.warn_once(text, text)
         except (ParameterError, SystemFileError) as error:
             print(f'{executable}: {error}', file=sys.stderr)
             return 2

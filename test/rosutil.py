@@ -308,11 +308,13 @@ def stop_all(processes) -> list[int]:
     return [process.stop() for process in processes]
 
 
-def run_to_exit(executable: str, *ros_args: str, timeout: float = 30.0):
-    """Run an executable that is expected to exit by itself; (returncode, output)."""
+def run_to_exit(executable: str, *ros_args: str, timeout: float = 30.0, cwd=None):
+    """Run an executable that is expected to exit by itself (in ``cwd``, default this
+    process's); (returncode, output)."""
     process = subprocess.Popen([str(BIN / executable), '--ros-args', *ros_args],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                               stdin=subprocess.DEVNULL, start_new_session=True, text=True)
+                               stdin=subprocess.DEVNULL, start_new_session=True, text=True,
+                               cwd=cwd)
     try:
         output, _ = process.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:

@@ -199,6 +199,31 @@ def test_relative_paths_are_found_among_the_installed_examples(tmp_path, monkeyp
         (tmp_path / 'vertical_disk.yaml').resolve()  # the current directory first
 
 
+def test_a_file_is_read_where_the_user_stands_and_a_missing_one_names_every_place(
+        tmp_path, cache):
+    lines = list(BASE)
+    lines[8] = '  - x_dot**2*sin(phi) - y_dot*cos(phi)'
+    written(tmp_path, lines, 'mine.yaml')
+    code, output = run_to_exit('declared_sim', '-p', 'system_file:=mine.yaml', cwd=tmp_path)
+    assert code == 2 and output.startswith('declared_sim: mine.yaml:9: a constraint'), output
+    code, output = run_to_exit('declared_sim', '-p', 'system_file:=nowhere.yaml',
+                               cwd=tmp_path)
+    assert code == 2, output
+    line, = output.strip().splitlines()
+    assert line.startswith('declared_sim: nowhere.yaml: no such system file; searched '
+                           f'{tmp_path / "nowhere.yaml"}, '), line
+    assert str(REPO / 'systems' / 'nowhere.yaml') in line, line
+
+
+def test_dev_run_stays_where_the_user_stands(tmp_path):
+    """`./dev run` takes paths as typed, relative to where the user stands (the venv is
+    found by the script's own place; `./dev plot` changes directory the same way)."""
+    (tmp_path / 'mine.py').write_text('import os; print(os.getcwd())\n')
+    result = subprocess.run([str(REPO / 'dev'), 'run', 'python', 'mine.py'], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=60)
+    assert result.stdout.strip() == str(tmp_path), result.stderr
+
+
 def as_system_file(declaration):
     """A built-in declaration written as a system file."""
     return yaml.safe_dump(dict(

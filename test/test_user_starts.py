@@ -52,6 +52,9 @@ def test_every_executable_starts_as_users_start_it(module_probe, tmp_path, way):
         assert not exited, {e: processes[e].output()[-1500:] for e in exited}
         silent = [e for e in processes if not diagnostics_of(diagnostics, f'{namespace[e]}/')]
         assert not silent, {e: processes[e].output()[-1500:] for e in silent}
+        warned = {e: w for e in processes  # a shipped file names only what the node has
+                  if (w := diagnostics_of(diagnostics, f'{namespace[e]}/')['warnings'])}
+        assert not warned, warned
         assert_declare(module_probe, declared)  # built before the processes took the CPU
     finally:
         codes = dict(zip(processes, stop_all(processes.values())))

@@ -46,6 +46,7 @@ REPO = Path(__file__).resolve().parents[2]
 PAGES = REPO / 'doc' / 'executables'
 logger = logging.getLogger(__name__)
 _INTERFACES = {}
+_MODE_ENDPOINTS = {}
 
 
 def settings(text: str) -> dict[str, str]:
@@ -58,6 +59,16 @@ def interface_of(executable: str, overrides: dict[str, str]):
     if key not in _INTERFACES:
         _INTERFACES[key] = nodes_interface.interface(executable, overrides)
     return _INTERFACES[key]
+
+
+def mode_endpoints(executable: str, overrides: dict[str, str], mode: str):
+    """The endpoints of ``executable`` in another ``mode`` (for the topic tables only: the
+    parameter tables, and the variants test_docs starts, are those of the pages)."""
+    key = (executable, tuple(sorted(overrides.items())), mode)
+    if key not in _MODE_ENDPOINTS:
+        _MODE_ENDPOINTS[key] = nodes_interface.interface(
+            executable, overrides | {'mode': mode}).endpoints
+    return _MODE_ENDPOINTS[key]
 
 
 def key_text(executable: str, overrides: dict[str, str]) -> str:
@@ -143,15 +154,37 @@ KINDS = {'publisher': 'publishes', 'subscription': 'subscribes', 'service': 'ser
 
 
 class TopicsDirective(_NodeDirective):
+    """The topics and services; of each mode when the node has several (``mode``'s
+    choices, each mode's node built), with the modes that have each one."""
+
     def run(self):
         found = self.interface()
-        own = [e for e in found.endpoints if e.name.startswith(f'{found.executable}/')]
-        rows = [[nodes.literal(text=e.name), KINDS[e.kind], nodes.literal(text=e.type)]
-                for e in found.endpoints if e not in own]
+        overrides = settings(self.options.get('set', ''))
+        mode = next((p for p in found.parameters if p.name == 'mode'), None)
+        modes = [m.strip() for m in mode.constraints.replace('one of: ', '').split(',')] \
+            if mode is not None and 'mode' not in overrides else []
+        by_mode = {m: mode_endpoints(found.executable, overrides, m)
+                   if m != mode.default else found.endpoints for m in modes}
+        endpoints = sorted(dict.fromkeys(e for m in modes for e in by_mode[m]),
+                           key=lambda e: list(KINDS).index(e.kind)) \
+            if len(modes) > 1 else list(found.endpoints)
+        own = [e for e in endpoints if e.name.startswith(f'{found.executable}/')]
+        rows = []
+        for e in endpoints:
+            if e in own:
+                continue
+            rows.append([nodes.literal(text=e.name), KINDS[e.kind], nodes.literal(text=e.type)])
+            if len(modes) > 1:
+                having = [m for m in modes if e in by_mode[m]]
+                rows[-1].append('every' if having == modes else ', '.join(having))
         note = nodes.paragraph(text='Names without a leading / are relative to the node\'s '
                                'namespace (-r __ns:=/robot1), ~/ to the node. Also the '
                                'parameter services of every node: ' +
                                ', '.join(sorted({e.name.split('/')[-1] for e in own})) + '.')
+        if len(modes) > 1:
+            note += nodes.Text(' A command on the topic of another mode is ignored and said '
+                               'once, naming the fix (the log, and warnings in /diagnostics).')
+            return [_table(['name', 'kind', 'type', 'mode'], rows, [20, 10, 30, 10]), note]
         return [_table(['name', 'kind', 'type'], rows, [20, 10, 30]), note]
 
 

@@ -1049,7 +1049,8 @@ def _imported(text: str, path: Path, key: str, derived: bool):
 def resolve(path: str, share_directories=None) -> Path:
     """``path`` as given (absolute or relative to the current directory), else among the
     examples: share/nh_sim/systems of the ament index (colcon), of sys.prefix (pip), then
-    systems/ of the source checkout (an editable install)."""
+    systems/ of the source checkout (an editable install). Raises
+    :class:`SystemFileError` naming every place searched when it is in none."""
     given = Path(path).expanduser()
     if given.is_absolute() or given.exists():
         return given
@@ -1065,4 +1066,7 @@ def resolve(path: str, share_directories=None) -> Path:
     for directory in share_directories:
         if (Path(directory) / given).exists():
             return Path(directory) / given
-    return given  # load() reports that it cannot be read
+    searched = [Path.cwd() / given] + [Path(directory) / given
+                                       for directory in share_directories]
+    raise SystemFileError(f'{path}: no such system file; searched '
+                          + ', '.join(str(place) for place in dict.fromkeys(searched)))

@@ -1,7 +1,8 @@
 """``declared_sim``: the generic simulator node for a system declared in a YAML file.
 
 The read-only string parameter ``system_file`` names the file (as given, relative
-to the current directory, else among the installed examples share/nh_sim/systems);
+to the directory the node started in, else among the installed examples
+share/nh_sim/systems; a file in none names every place searched);
 the node builds the model class of :mod:`nh_sim.models.system_file` from it and is
 then :class:`~nh_sim.nodes.sim_node.SimNode` with every parameter, topic and
 service of a built-in simulator. A malformed file ends the start with exit code 2
@@ -18,7 +19,7 @@ from nh_sim.nodes.parameters import ParameterError, Spec, declare
 from nh_sim.nodes.sim_node import SimNode, common_specs
 
 SYSTEM_FILE = Spec('system_file', '', 'the YAML file declaring the system (relative paths: '
-                   'the current directory, then share/nh_sim/systems)', read_only=True)
+                   'the directory the node started in, then share/nh_sim/systems)', read_only=True)
 
 
 class DeclaredSimNode(SimNode):

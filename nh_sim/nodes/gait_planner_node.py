@@ -290,6 +290,7 @@ class GaitPlannerNode(GuardedNode):
             'plan_horizon': f'{self._p["plan_horizon"]:g}',
             'ignored_measurements': str(self._ignored),
             'callback_exceptions': str(self.callback_exception_count),
+            'warnings': self.warning_text,
         } | self._plant.report() | self._lateness.report()
         if s.held:
             status.message += (f'; not keeping up (answers {self._lateness.mean:.3g} s late): '

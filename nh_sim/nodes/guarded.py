@@ -10,6 +10,10 @@ failed); a set-parameters callback refuses the change with the reason.
 
 Expected failures (a bad command, a refused parameter) are not exceptions: the
 nodes check and refuse them. This is the net under everything else.
+
+Input that does nothing is said once, naming the fix (:meth:`GuardedNode.warn_once`):
+logged once and kept in :attr:`GuardedNode.warnings` for the node's diagnostics. A
+set of a parameter the node does not have is refused naming it and the nearest name.
 """
 
 from __future__ import annotations
@@ -22,6 +26,8 @@ from collections import Counter
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+
+from nh_sim.nodes.parameters import unknown_parameter
 
 
 _LIVE = weakref.WeakSet()  # every GuardedNode built and not yet destroyed
@@ -41,6 +47,8 @@ class GuardedNode(Node):
 
     def __init__(self, *args, **kwargs) -> None:
         self.callback_exceptions: Counter[str] = Counter()
+        self.warnings: dict[str, str] = {}  # key: what to do about it (warn_once)
+        self.warning_subscriptions = []  # not the node's interface: they only warn
         super().__init__(*args, **kwargs)
         _LIVE.add(self)
 
@@ -74,6 +82,35 @@ class GuardedNode(Node):
     @property
     def callback_exception_count(self) -> int:
         return sum(self.callback_exceptions.values())
+
+    def warn_once(self, key: str, text: str) -> None:
+        """Log ``text`` the first time ``key`` comes; keep it for the diagnostics."""
+        if key not in self.warnings:
+            self.warnings[key] = text
+            self.get_logger().warning(f'{text} (said once; also in /diagnostics)')
+
+    @property
+    def warning_text(self) -> str:
+        """The diagnostics' ``warnings`` value: every warning said, in order, or ''."""
+        return '; '.join(self.warnings.values())
+
+    def create_warning_subscription(self, msg_type, topic: str, text: str, qos):
+        """A subscription on ``topic`` whose messages do nothing but warn ``text`` once
+        (a command on a topic the node does not use now); not part of the interface."""
+        subscription = self.create_subscription(
+            msg_type, topic, lambda _: self.warn_once(topic, text), qos)
+        self.warning_subscriptions.append(subscription)
+        return subscription
+
+    def set_parameters_atomically(self, parameter_list):
+        """rclpy's, with a set of a parameter the node does not have refused by name
+        (rclpy's own refusal lists no name: 'undeclared parameter(s): []')."""
+        unknown = [p.name for p in parameter_list if not self.has_parameter(p.name)]
+        if unknown:
+            known = self.list_parameters([], 0).names
+            return SetParametersResult(successful=False, reason='; '.join(
+                unknown_parameter(name, known) for name in unknown))
+        return super().set_parameters_atomically(parameter_list)
 
     def create_timer(self, timer_period_sec, callback, *args, **kwargs):
         name = getattr(callback, '__name__', 'timer')

@@ -153,7 +153,8 @@ def _endpoints(node, node_name: str) -> list[Endpoint]:
     found = [Endpoint(_relative(p.topic_name, node_name), 'publisher', _type_name(p.msg_type))
              for p in node.publishers]
     found += [Endpoint(_relative(s.topic_name, node_name), 'subscription',
-                       _type_name(s.msg_type)) for s in node.subscriptions]
+                       _type_name(s.msg_type)) for s in node.subscriptions
+              if s not in getattr(node, 'warning_subscriptions', ())]
     found += [Endpoint(_relative(s.srv_name, node_name), 'service', _type_name(s.srv_type))
               for s in node.services]
     return found

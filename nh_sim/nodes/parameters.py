@@ -7,12 +7,21 @@ Parameters are accepted as people type them: an integer where a double is meant
 (``-p mass:=2``, ``ros2 param set /disk_sim mass 2``) and an integer list where a
 double array is meant (``initial_state:=[0, 0, 0, 0, 0, 0]``) are taken as doubles,
 at start-up and at run time, and then checked against the ranges like any double.
-Nothing else changes type: a bool is never a number, a string is refused.
+Nothing else changes type: a bool is never a number, a string is refused. A ``-p``
+list that mixes integers and floats (``initial_state:=[0, 0, 2.0]``), which rcl refuses
+before any node sees it ("Sequence should be of same type"), is passed on as doubles
+(:func:`mixed_lists_as_doubles`); in a params file such a list still fails in rcl.
+
+A name the node does not have is said, with the nearest one the node has: an override
+at start-up (:func:`unknown_overrides`, logged once and kept for ``/diagnostics``) and a
+run-time set (refused, :func:`unknown_parameter`).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import difflib
+import re
 import weakref
 from typing import Any, Callable
 
@@ -149,3 +158,42 @@ def physical_specs(model_class) -> list[Spec]:
     return [Spec(p.name, float(p.default) if p.size is None else [float(v) for v in p.default],
                  p.description, *((p.low, p.high) if p.size is None else (None, None)))
             for p in model_class.parameters]
+
+
+def unknown_parameter(name: str, known) -> str:
+    """'unknown parameter 'mas' (did you mean 'mass'?)': ``name`` is not among ``known``."""
+    near = difflib.get_close_matches(name, sorted(known), n=1, cutoff=0.6)
+    hint = f" (did you mean '{near[0]}'?)" if near else ' (ros2 param list shows the names)'
+    return f"unknown parameter '{name}'{hint}"
+
+
+def unknown_overrides(node: Node) -> list[str]:
+    """What :func:`unknown_parameter` says of each start-up override (``-p``, params file)
+    that names no parameter ``node`` declared: rclpy ignores those silently. Call it once
+    the node has declared everything."""
+    # rclpy (Jazzy) has no public accessor for the start-up overrides (as in declare())
+    known = node.list_parameters([], 0).names
+    return [unknown_parameter(name, known) for name in node._parameter_overrides
+            if not node.has_parameter(name)]
+
+
+# one -p value that is a flow list of numbers, some integers, some not
+_NUMBER = r'\s*[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?)\s*'
+_NUMBER_LIST = re.compile(rf'\[(?:{_NUMBER},)*{_NUMBER}\]')
+_INTEGER = re.compile(r'\s*[-+]?\d+\s*')
+
+
+def mixed_lists_as_doubles(args: list[str]) -> list[str]:
+    """``args`` with each ``-p name:=[...]`` list of numbers that mixes integers and floats
+    written as floats (``[0, 2.0]`` → ``[0.0, 2.0]``): rcl refuses a mixed list before
+    the node could take its integers as doubles. Everything else is left as it is."""
+    out = list(args)
+    for i in range(1, len(out)):
+        name, sep, value = out[i].partition(':=')
+        if out[i - 1] not in ('-p', '--param') or not sep or not _NUMBER_LIST.fullmatch(value):
+            continue
+        items = value.strip()[1:-1].split(',')
+        integers = [bool(_INTEGER.fullmatch(item)) for item in items]
+        if any(integers) and not all(integers):
+            out[i] = f'{name}:=[{", ".join(repr(float(item)) for item in items)}]'
+    return out

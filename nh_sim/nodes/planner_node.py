@@ -347,6 +347,7 @@ class PlannerNode(GuardedNode):
             'ignored_odom': str(self._ignored_odom),
             'time_base_restarts': str(s.time_base_restarts),
             'callback_exceptions': str(self.callback_exception_count),
+            'warnings': self.warning_text,
             'actuation': self._p['actuation'],
         } | self._lateness.report()
         if self._effort:

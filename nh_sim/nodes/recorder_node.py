@@ -156,7 +156,8 @@ class RecorderNode(GuardedNode):
                   'messages': str(self._writer.message_count),
                   'messages_lost': str(self.messages_lost),
                   'topics': ' '.join(self._recorded),
-                  'callback_exceptions': str(self.callback_exception_count)}
+                  'callback_exceptions': str(self.callback_exception_count),
+                  'warnings': self.warning_text}
         stamp = self.get_clock().now().to_msg()
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
 

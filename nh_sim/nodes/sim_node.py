@@ -57,6 +57,9 @@ FAST_SLICE = 0.005  # s of the node thread's CPU time one tick runs at real_time
 HOLD_PERIOD_BOUNDS = (0.01, 1.0)  # s of wall time between republished measurements when held
 DEFAULT_POSE_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
 DEFAULT_TWIST_COVARIANCE = [0.001, 0.001, 0.001, 0.001, 0.001, 0.01]
+# mode: (the topic it does not use, its type, the one it uses); a command there warns
+IGNORED = {'dynamic': ('cmd_vel', Twist, 'effort_cmd'),
+           'kinematic': ('effort_cmd', Float64MultiArray, 'cmd_vel')}
 
 
 def common_specs(model: type[Model], use_sim_time: bool = False,
@@ -184,6 +187,15 @@ class VehicleTopics:
         elif mode == 'kinematic':
             self._subscription = node.create_subscription(
                 Twist, prefix + 'cmd_vel', self._on_twist, QOS, **sub_events)
+        if not quiet and mode in IGNORED:  # the other mode's command: said once
+            topic, msg_type, used = IGNORED[mode]
+            other = next(m for m in ('kinematic', 'dynamic') if m != mode)
+            start = f'start with -p mode:={other} or ' if other in model_class.modes else ''
+            if stamped and msg_type is Twist:
+                msg_type = TwistStamped
+            node.create_warning_subscription(
+                msg_type, prefix + topic, f'{prefix}{topic} ignored: mode is {mode}; {start}send '
+                f'{prefix}{used}', QOS)
 
     def _accept(self, topic: str, command, reason: str | None, plan=None) -> None:
         """Take ``command`` (and follow ``plan``, None: no plan), or count and log why not."""
@@ -631,6 +643,7 @@ class SimNode(GuardedNode):
             'dropped_steps': str(self._pacer.dropped_steps),
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),
+            'warnings': self.warning_text,
         } | self._extra_diagnostics()
         stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))

@@ -439,6 +439,7 @@ class StabiliserNode(GuardedNode):
             'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
             'callback_exceptions': str(self.callback_exception_count),
+            'warnings': self.warning_text,
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))

@@ -1,0 +1,110 @@
+"""Input that does nothing is said once, naming the fix, then kept in /diagnostics: each
+node started as a user starts it (console script, shipped config, a slip of the user's).
+
+- a command on the topic the mode does not use (sleigh_sim dynamic: cmd_vel; disk_sim
+  kinematic: effort_cmd), sent many times, logs one warning;
+- an override the node does not have (``-p mas:=2.0``) says the nearest name, in a
+  simulator and in a controller (the check is the shared start-up's);
+- a run-time set of a parameter the node does not have is refused naming it;
+- a ``-p`` list mixing integers and floats is taken as doubles (rcl alone refuses it).
+"""
+
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from rcl_interfaces.srv import GetParameters
+from std_msgs.msg import Float64MultiArray
+
+from nh_sim.nodes.parameters import mixed_lists_as_doubles, unknown_parameter
+from rosutil import REPO, NodeProcess, diagnostics_of, stop_all
+
+NS = '/test_warnings'
+SLEIGH_TWIST = ('cmd_vel ignored: mode is dynamic; start with -p mode:=kinematic or send '
+                'effort_cmd')
+DISK_EFFORT = ('effort_cmd ignored: mode is kinematic; start with -p mode:=dynamic or send '
+               'cmd_vel')
+MASS = "unknown parameter 'mas' (did you mean 'mass'?)"
+SPEED = "unknown parameter 'max_sped' (did you mean 'max_speed'?)"
+
+
+def config(executable):
+    return ['--params-file', str(REPO / 'config' / f'{executable}.yaml')]
+
+
+@pytest.fixture(scope='module')
+def started(module_probe):
+    """sleigh_sim, disk_sim and the planner with their shipped configs and a slip each."""
+    processes = {
+        'sleigh_sim': NodeProcess('sleigh_sim', '-r', f'__ns:={NS}/s', *config('sleigh_sim'),
+                                  '-p', 'mas:=2.0', '-p', 'initial_state:=[0, 0, 0, -0.5, 1]'),
+        'disk_sim': NodeProcess('disk_sim', '-r', f'__ns:={NS}/d', *config('disk_sim')),
+        'planner': NodeProcess('planner', '-r', f'__ns:={NS}/p', *config('planner'),
+                               '-p', 'max_sped:=1.0'),
+    }
+    diagnostics = module_probe.listen(DiagnosticArray, '/diagnostics')
+    try:
+        module_probe.wait_for(
+            lambda: all(diagnostics_of(diagnostics, f'{NS}/{e[0]}/{e}: ') for e in processes)
+            or not all(p.running() for p in processes.values()), 60.0,
+            'diagnostics from the three nodes')
+        assert all(p.running() for p in processes.values()), \
+            {e: p.output()[-1500:] for e, p in processes.items()}
+        yield processes, diagnostics
+    finally:
+        stop_all(processes.values())
+
+
+def warned(probe, diagnostics, node, text):
+    """The node's diagnostics once their ``warnings`` say ``text``."""
+    return probe.wait_for(lambda: (d := diagnostics_of(diagnostics, node)) is not None
+                          and text in d['warnings'] and d, 20.0, f'{node}: {text!r}')
+
+
+def test_a_command_on_the_unused_topic_warns_once(module_probe, started):
+    processes, diagnostics = started
+    publishers = [(module_probe.publisher(msg_type, f'{NS}/{ns}/{topic}'), msg)
+                  for ns in ('s', 'd') for topic, msg_type, msg in (
+                      ('cmd_vel', Twist, Twist()),
+                      ('effort_cmd', Float64MultiArray, Float64MultiArray(data=[0.0, 0.0])))]
+    for _ in range(20):
+        for publisher, msg in publishers:
+            publisher.publish(msg)
+    warned(module_probe, diagnostics, f'{NS}/s/sleigh_sim', SLEIGH_TWIST)
+    warned(module_probe, diagnostics, f'{NS}/d/disk_sim', DISK_EFFORT)
+    for _ in range(20):  # and no more lines, however many come
+        for publisher, msg in publishers:
+            publisher.publish(msg)
+    module_probe.wait_messages('/diagnostics', 4)
+    assert processes['sleigh_sim'].output().count(SLEIGH_TWIST) == 1
+    assert processes['disk_sim'].output().count(DISK_EFFORT) == 1
+    # the commands the mode takes are untouched: sleigh_sim took its effort_cmd
+    assert int(diagnostics_of(diagnostics, f'{NS}/s/sleigh_sim')['accepted_commands']) > 0
+
+
+def test_an_unknown_override_says_the_nearest_name(module_probe, started):
+    processes, diagnostics = started
+    warned(module_probe, diagnostics, f'{NS}/s/sleigh_sim', MASS)
+    warned(module_probe, diagnostics, f'{NS}/p/planner', SPEED)
+    assert processes['sleigh_sim'].output().count(MASS) == 1
+
+
+def test_setting_an_unknown_parameter_is_refused_by_name(module_probe, started):
+    result, = module_probe.set_parameters(f'{NS}/s/sleigh_sim', mas=2.0)
+    assert not result.successful and result.reason == MASS
+    result, = module_probe.set_parameters(f'{NS}/s/sleigh_sim', mass=2)  # still taken
+    assert result.successful, result.reason
+
+
+def test_a_mixed_integer_and_float_list_is_taken_as_doubles(module_probe, started):
+    answer = module_probe.call(GetParameters, f'{NS}/s/sleigh_sim/get_parameters',
+                               GetParameters.Request(names=['initial_state']))
+    assert list(answer.values[0].double_array_value) == [0.0, 0.0, 0.0, -0.5, 1.0]
+
+
+def test_only_mixed_number_lists_change():
+    args = ['--ros-args', '-p', 'a:=[0, 0, 2.0]', '-p', 'b:=[0, 1]', '-p', 'c:=[1.5, 2e3]',
+            '-p', "d:=['x', 1, 2.0]", '-r', 'e:=[0, 2.0]', '-p', 'f:=-1']
+    assert mixed_lists_as_doubles(args) == [
+        '--ros-args', '-p', 'a:=[0.0, 0.0, 2.0]', *args[3:]]
+    assert unknown_parameter('zzz', ['mass']) == \
+        "unknown parameter 'zzz' (ros2 param list shows the names)"
