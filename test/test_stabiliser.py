@@ -26,7 +26,8 @@ from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes.stabiliser_node import SPECS, make_law
 from nh_sim.simulation import Simulation
 from rcl_interfaces.srv import GetParameters
-from rosutil import NodeProcess, diagnostics_of, run_to_exit, stamp_seconds, started, stop_all
+from rosutil import (REPO, NodeProcess, diagnostics_of, run_to_exit, shipped_parameters,
+                     stamp_seconds, started, stop_all)
 
 DEFAULTS = {spec.name: spec.default for spec in SPECS}
 CART = CartPendulum()
@@ -421,6 +422,11 @@ def wait_first(probe, msg_type, topic: str, timeout: float) -> None:
         probe.node.destroy_subscription(subscription)
 
 
+def shipped(file: str) -> list[str]:
+    """The ``--params-file`` arguments of config/<file>.yaml."""
+    return ['--params-file', str(REPO / 'config' / f'{file}.yaml')]
+
+
 def start_pair(namespace, law, sim_parameters, stabiliser_parameters, sim='cart_pendulum_sim'):
     return [started('stabiliser', namespace, law=law, use_sim_time=True,
                     **stabiliser_parameters),
@@ -509,17 +515,22 @@ def middle_axis_deviation(odom):
 def test_satellite_middle_axis_spin_held_by_the_damped_rotor_law_and_lost_without(processes,
                                                                                    probe):
     """The simulators in lock-step at up to 4 x real time (free-running, a machine loaded
-    by other work delayed the measurements enough to reach 7 degrees). Once both
-    stabilisers answer, the simulators are reset and 30 s of simulation time from the
-    reset message on are judged."""
+    by other work delayed the measurements enough to reach 7 degrees). The held pair is
+    started as users start it: stabiliser with config/stabiliser_satellite.yaml beside
+    satellite_sim with config/satellite_sim.yaml (lock-step and 4 x real time added).
+    Once both stabilisers answer, the simulators are reset and 30 s of simulation time
+    from the reset message on are judged."""
     laws = {'/test_satellite_full': 'full', '/test_satellite_off': 'off'}
-    initial = [1.0, 0.0, 0.0, 0.0, 0.01, 1.0, 0.01, 0.0, 0.0]
+    initial = shipped_parameters('satellite_sim')['initial_state']
     odom = {ns: probe.record(Odometry, f'{ns}/odom') for ns in laws}
-    for ns, law in laws.items():
-        processes.extend(start_pair(ns, law, dict(real_time_factor=4.0, lockstep=True,
-                                                  publish_clock=law == 'full',
-                                                  initial_state=initial),
-                                    dict(system='satellite'), sim='satellite_sim'))
+    full, off = laws
+    processes.extend([
+        NodeProcess('stabiliser', '-r', f'__ns:={full}', *shipped('stabiliser_satellite')),
+        NodeProcess('satellite_sim', '-r', f'__ns:={full}', *shipped('satellite_sim'),
+                    '-p', 'real_time_factor:=4.0', '-p', 'lockstep:=true')])
+    processes.extend(start_pair(off, 'off', dict(real_time_factor=4.0, lockstep=True,
+                                                 initial_state=initial),
+                                dict(system='satellite'), sim='satellite_sim'))
 
     def is_initial(o):
         q, w = o.pose.pose.orientation, o.twist.twist.angular
