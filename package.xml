@@ -29,6 +29,9 @@
   <!-- the docs (doc/, rosdoc2's layout): Sphinx with myst-parser; sympy renders the equations -->
   <doc_depend>python3-sphinx</doc_depend>
   <doc_depend>python3-myst-parser</doc_depend>
+  <doc_depend>python3-sphinx-rtd-theme</doc_depend>
+  <!-- sphinx-mathjax-offline (the MathJax the site renders with) has no rosdep key:
+       pip install '.[docs]' -->
   <doc_depend>python3-sympy</doc_depend>
 
   <export>

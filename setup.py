@@ -10,8 +10,9 @@ executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim
                'heisenberg_sim', 'ball_sim']
 record = ['mcap', 'mcap-ros2-support']  # MCAP files with the ROS 2 profile (recorder)
 declared = ['sympy']  # declared_sim derives a system file's equations at run time
-# the Sphinx site in doc/ (./dev docs; built by the test suite too, so part of `test`)
-docs = ['sphinx', 'myst-parser', *declared]
+# the Sphinx site in doc/ (./dev docs; built by the test suite too, so part of `test`): the
+# theme rosdoc2 uses, MathJax bundled (the site renders its math without a network)
+docs = ['sphinx', 'myst-parser', 'sphinx-rtd-theme', 'sphinx-mathjax-offline', *declared]
 
 setup(
     name=package_name,

@@ -12,6 +12,7 @@ no flags in test_user_starts).
 from __future__ import annotations
 
 import json
+import os
 import re
 import shlex
 import shutil
@@ -49,6 +50,43 @@ def test_the_site_builds_without_warnings_with_a_page_per_executable(docs):
                  'mechanics/errors', 'checks', 'benchmarks'):
         assert (out / f'{page}.html').exists(), page
     assert 'id="nh_sim.simulation.Simulation"' in (out / 'api.html').read_text()  # autodoc
+
+
+CHROMIUM = shutil.which('chromium') or shutil.which('chromium-browser')
+BROWSER_TIMEOUT = 300.0  # s: one headless page load, on a loaded 2-core machine
+
+
+def rendered_dom(page: Path) -> str:
+    """``page``'s DOM after its scripts ran, as headless Chromium renders it offline (no
+    network: nothing reached beyond the file; a profile of its own, removed)."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as profile:
+        result = subprocess.run(
+            [CHROMIUM, '--headless', '--no-sandbox', '--disable-gpu',
+             '--disable-background-networking', '--disable-component-update',
+             '--disable-sync', '--no-first-run', '--proxy-server=127.0.0.1:9',
+             f'--user-data-dir={profile}', '--dump-dom', page.as_uri()],
+            capture_output=True, text=True, timeout=BROWSER_TIMEOUT)
+    assert result.returncode == 0, result.stderr[-2000:]
+    return result.stdout
+
+
+@pytest.mark.skipif(CHROMIUM is None and os.environ.get('CI') != 'true',
+                    reason='no chromium (apt-get install chromium; .ci/run installs it)')
+def test_the_equations_page_renders_its_math_offline_in_a_browser(docs):
+    """The equations of every declared system (doc/mechanics/systems.md), opened from the
+    file in headless Chromium with every connection refused: MathJax (bundled,
+    sphinx-mathjax-offline) turns the LaTeX into its output elements (mjx-container).
+    A MathJax fetched from a CDN leaves the raw \\[...\\] text. In CI chromium must be
+    there (.ci/run installs it): this test is never skipped there."""
+    assert CHROMIUM is not None, 'CI=true and no chromium: .ci/run installs it'
+    out, _ = docs
+    page = out / 'mechanics' / 'systems.html'
+    math = page.read_text().count('class="math notranslate nohighlight"')
+    dom = rendered_dom(page)
+    rendered = dom.count('<mjx-container')
+    print(f'{page.name}: {rendered} of {math} math elements rendered by MathJax')
+    assert math > 10 and rendered > 0, dom[:2000]
 
 
 def test_every_parameter_has_a_description_and_a_type(docs):

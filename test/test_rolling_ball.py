@@ -247,7 +247,7 @@ def test_on_a_turning_plate_the_contact_momentum_and_plate_energy_are_kept():
 
 def test_the_homogeneous_ball_on_a_turning_plate_runs_on_a_circle():
     """(1.9.17)–(1.9.19): the centre's velocity turns at α = k²Ω̃/(a² + k²) with the plate
-    (the text's sign of Ω̃ is the opposite, see nh_sim/models/rolling_ball.py), so
+    (the text's (1.9.17) misprints its sign, see nh_sim/models/rolling_ball.py), so
     x = A cos αt + B sin αt + C: within 1e-9 m over 60 s, and on the circle of radius
     |ṙ(0)|/α about C for 600 s (dt = 0.01 s: within 1e-6 m)."""
     m, a, k2, rate = 1.0, 0.5, 0.4 * 0.25, 1.0

@@ -11,9 +11,10 @@ contact point r − a e₃ moves with the plate, ṙ + ω × (−a e₃) = Ω̃ 
     ẋ − a ω₂ = −Ω̃ y,   ẏ + a ω₁ = Ω̃ x.
 
 (The text's (1.9.7), (1.9.15) write ẋ + a ω₂, ẏ − a ω₁: its ω has the opposite
-orientation. The physical sign used here makes the centre's velocity of the homogeneous
-ball turn with the plate, ṙ' = α e₃ × ṙ, α = k²Ω̃/(a² + k²): the text's (1.9.17) with
-Ω̃ → −Ω̃, the same circles x = A cos αt + B sin αt + C.) Forces u₁, u₂ act at the
+orientation, which does not change the centre's motion. The centre's velocity of the
+homogeneous ball turns with the plate, ṙ' = α e₃ × ṙ, α = k²Ω̃/(a² + k²), on the circles
+x = A cos αt + B sin αt + C; the text's (1.9.14)–(1.9.15) integrated as written do so
+too, so the −α of its (1.9.17) is a misprint, and its (1.9.18)–(1.9.19) need x‴, not x″.) Forces u₁, u₂ act at the
 centre. The equations are generated from the declaration ``ROLLING_BALL``
 (:mod:`nh_sim.mechanics.systems`), Hamel's equations with the constraints; the state
 is (x, y, P, Ω).
