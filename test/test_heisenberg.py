@@ -22,7 +22,7 @@ from std_srvs.srv import Trigger
 from nh_sim.control.tracking import drive_to_goal
 from nh_sim.models import HeisenbergSystem
 from nh_sim.simulation import Simulation
-from rosutil import diagnostics_of, goal_msg, stamp_seconds, started, stop_all
+from rosutil import REPO, NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started, stop_all
 
 MODEL = HeisenbergSystem()
 GOALS = [(0.0, 0.0, 0.5), (0.0, 0.0, -0.3), (1.0, 0.5, 0.6), (-0.5, 0.8, -0.3)]
@@ -170,7 +170,8 @@ def test_over_topics_in_lockstep_the_planner_steers_heisenberg_sim(probe):
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     processes = [started('heisenberg_sim', ns, mode='dynamic', lockstep=True,
                          real_time_factor=0.0),
-                 started('planner', ns, actuation='effort', plant='heisenberg')]
+                 NodeProcess('planner', '-r', f'__ns:={ns}', '--params-file',  # as users do
+                             str(REPO / 'config' / 'planner_heisenberg.yaml'))]
     try:
         pub = probe.publisher(PoseStamped, f'{ns}/goal_pose', timeout=20.0)
         probe.wait_for(lambda: odom and probe.node.count_publishers(f'{ns}/effort_cmd') > 0,
