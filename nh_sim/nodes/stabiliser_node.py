@@ -59,6 +59,24 @@ from nh_sim.nodes.sim_node import QOS
 
 SYSTEMS = {'cart_pendulum': CartPendulum, 'satellite': SatelliteRotor,
            'unicycle_rotor': UnicycleRotor}
+CONFIGS = {'cart_pendulum': 'stabiliser.yaml', 'satellite': 'stabiliser_satellite.yaml',
+           'unicycle_rotor': 'stabiliser_unicycle.yaml'}  # the shipped pairing of each
+
+
+def plant_joints(msg, plant) -> tuple[list | None, str | None]:
+    """:func:`joint_values` of ``plant``'s joints in ``msg``; where they are missing, the
+    reason names the ``system`` whose joints ``msg`` has (the user started another
+    plant's simulator), with its shipped pairing."""
+    values, reason = joint_values(msg, plant.joint_names)
+    if values is None and msg.name:
+        fits = [name for name, other in SYSTEMS.items()
+                if other is not plant and set(other.joint_names) <= set(msg.name)]
+        if fits:
+            reason += (f': these are the joints of system {fits[0]}; start with '
+                       f'-p system:={fits[0]} or --params-file config/{CONFIGS[fits[0]]}')
+    return values, reason
+
+
 DIAGNOSTICS_PERIOD = 1.0  # s of steady wall time
 LOG_PERIOD = 1.0  # s of wall time between warnings of one kind
 
@@ -328,13 +346,13 @@ class StabiliserNode(GuardedNode):
     def _measured_state(self, topic: str, stamp: int):
         """(state, None), (None, why it cannot be used), or None: wait for the partner."""
         if self._model_class is CartPendulum:
-            values, reason = joint_values(self._latest[topic][1], CartPendulum.joint_names)
+            values, reason = plant_joints(self._latest[topic][1], CartPendulum)
             if reason is not None:
                 return None, reason
             (s, s_dot), (phi, phi_dot) = values
             state = np.array([s, phi, s_dot, phi_dot], dtype=float)
         elif self._model_class is UnicycleRotor:
-            values, reason = joint_values(self._latest[topic][1], UnicycleRotor.joint_names)
+            values, reason = plant_joints(self._latest[topic][1], UnicycleRotor)
             if reason is not None:
                 return None, reason
             (psi, psi_dot), (chi, chi_dot), (theta, theta_dot) = values
@@ -352,8 +370,7 @@ class StabiliserNode(GuardedNode):
                     return None, (f'{partner} is {(stamp - partner_stamp) * 1e-9:.3f} s older '
                                   f'than {topic} (more than measurement_timeout)')
                 return None
-            values, reason = joint_values(self._latest['joint_states'][1],
-                                          SatelliteRotor.joint_names)
+            values, reason = plant_joints(self._latest['joint_states'][1], SatelliteRotor)
             if reason is not None:
                 return None, reason
             odom = self._latest['odom'][1]
@@ -520,6 +537,7 @@ class StabiliserNode(GuardedNode):
             'delay_margin': 'none' if margin is None else f'{margin:.6g}',
             'gains_in_force': self._gains_in_force(),
             'callback_exceptions': str(self.callback_exception_count),
+            'warnings': self.warning_text,
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
