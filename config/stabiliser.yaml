@@ -12,8 +12,8 @@
     control_rate: 100.0        # zero-order hold in stamp time (Hz); >= publish_rate: every stamp
     max_effort: 50.0
     measurement_timeout: 0.5   # satellite: odom and joint_states further apart (s, stamps)
-    kappa_margin: 2.0          # kappa = 2 M/m, re-derived when the plant changes (> 1)
-    kappa: 20.0                # > M/m; used with kappa_margin 0
+    kappa_margin: 2.0          # kappa = 2 M/m, re-derived when the plant changes (> 1);
+                               # an explicit kappa (> M/m) needs kappa_margin 0 beside it
     rho: -0.1                  # < 0 for law full
     epsilon: -0.5              # < 0 for law full
     damping: 5.0               # > 0 for law full

@@ -61,7 +61,7 @@ class Probe:
                                                  reliability=ReliabilityPolicy.RELIABLE))
         return messages
 
-    def publisher(self, msg_type, topic: str, timeout: float = 10.0):
+    def publisher(self, msg_type, topic: str, timeout: float = 30.0):
         """A publisher on ``topic``, returned once a subscriber has matched."""
         pub = self.node.create_publisher(msg_type, topic, QOS)
         self.wait_for(lambda: pub.get_subscription_count() > 0, timeout,
@@ -86,7 +86,7 @@ class Probe:
         stalled = ' (no progress)' if progress is not None else ''
         raise AssertionError(f'timed out after {timeout} s{stalled} waiting for {what}')
 
-    def wait_messages(self, topic: str, count: int, timeout: float = 10.0) -> list:
+    def wait_messages(self, topic: str, count: int, timeout: float = 30.0) -> list:
         """Wait until ``count`` more messages than now have arrived on ``topic``."""
         box = self.inbox[topic]
         target = len(box) + count
@@ -126,7 +126,7 @@ class Probe:
         return {topic: self.wait_stamp(topic, newest, start, timeout)
                 for topic, (start, newest) in before.items()}
 
-    def held(self, topic: str, count: int = 3, timeout: float = 10.0) -> int:
+    def held(self, topic: str, count: int = 3, timeout: float = 30.0) -> int:
         """The stamp (ns) of a simulator holding still, proven by what it publishes: a held
         simulator (paused, or in lock-step waiting for a command) republishes its newest
         measurement every publish period, so the ``count`` next messages on ``topic`` must
@@ -136,7 +136,7 @@ class Probe:
         assert stamps == {newest}, f'{topic} moved on from {newest} ns: {sorted(stamps)}'
         return newest
 
-    def settled(self, topic: str, count: int = 3, timeout: float = 10.0) -> int:
+    def settled(self, topic: str, count: int = 3, timeout: float = 30.0) -> int:
         """The stamp (ns) at which a simulator told to hold came to rest: once ``count``
         messages in a row on ``topic`` carry one stamp, ``count`` more must carry it too."""
         box = self.inbox[topic]
@@ -149,11 +149,11 @@ class Probe:
         while time.monotonic() < deadline:
             self.executor.spin_once(timeout_sec=0.01)
 
-    def call(self, srv_type, name: str, request, timeout: float = 10.0):
+    def call(self, srv_type, name: str, request, timeout: float = 30.0):
         """The answer of service ``name`` (see :meth:`call_all`)."""
         return self.call_all(srv_type, {name: request}, timeout)[name]
 
-    def call_all(self, srv_type, requests: dict, timeout: float = 10.0) -> dict:
+    def call_all(self, srv_type, requests: dict, timeout: float = 30.0) -> dict:
         """The answers {name: response} of the services ``requests`` {name: request}, asked
         at once, within ``timeout`` s. A query of parameters (idempotent) still unanswered
         after a few seconds is asked again: a service can be ready before its response

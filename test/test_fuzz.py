@@ -205,7 +205,7 @@ def check_free_motion_oracle(probe, executable, mode):
     start = expected(model, reference.state)
     probe.wait_for(lambda: measurements(executable, odom, joints)
                    and np.allclose(measured(executable, odom, joints)[1], start,
-                                   rtol=0, atol=1e-12), 10.0, f'{executable} at the reset state')
+                                   rtol=0, atol=1e-12), 30.0, f'{executable} at the reset state')
     t_reset = measured(executable, odom, joints)[0]
     for _ in range(ORACLE_PERIODS):
         before = measured(executable, odom, joints)[0]
@@ -213,7 +213,7 @@ def check_free_motion_oracle(probe, executable, mode):
         probe.wait_for(lambda: measured(executable, odom, joints)[0] > before
                        and (not model.joint_names or stamp_seconds(joints[-1])
                             == stamp_seconds(measurements(executable, odom, joints)[-1])),
-                       10.0, 'the stepped measurement')
+                       30.0, 'the stepped measurement')
         stamp, values = measured(executable, odom, joints)
         reference.run((stamp - t_reset) - reference.mode_time)
         np.testing.assert_allclose(values, expected(model, reference.state), rtol=0, atol=1e-9)

@@ -69,8 +69,9 @@ def test_gait_planner_with_no_flags_reads_the_drag_and_steers(module_probe, proc
 def test_cart_pendulum_set_on_the_simulator_only_is_caught_and_followed(module_probe,
                                                                         processes):
     """The shipped pair with length 0.8 and cart_mass 2.0 on the simulator only: the full
-    law designed for that plant catches the pendulum (kappa 40: M/m = 20 is the matching
-    bound the shipped kappa 20 sits on, refused); its own plant (1 kg, 0.5 m) loses it.
+    law designed for that plant catches the pendulum (an explicit kappa 40, the shipped
+    kappa_margin off: M/m = 20 is the matching bound the default kappa 20 sits on, refused);
+    its own plant (1 kg, 0.5 m) loses it.
     At run time the simulator's length changes: the diagnostics of the next stamp show it,
     and the pendulum stays caught; a pendulum mass that breaks the matching condition
     stops the law (zero efforts, the reason in diagnostics)."""
@@ -79,7 +80,8 @@ def test_cart_pendulum_set_on_the_simulator_only_is_caught_and_followed(module_p
     efforts = module_probe.listen(Float64MultiArray, f'{ns}/effort_cmd')
     diagnostics = module_probe.listen(DiagnosticArray, '/diagnostics')
     processes.append(NodeProcess('stabiliser', '-r', f'__ns:={ns}', '--params-file',
-                                 'config/stabiliser.yaml', '-p', 'kappa:=40.0'))
+                                 'config/stabiliser.yaml', '-p', 'kappa_margin:=0.0',
+                                 '-p', 'kappa:=40.0'))
     processes.append(NodeProcess('cart_pendulum_sim', '-r', f'__ns:={ns}', '--params-file',
                                  'config/cart_pendulum_sim.yaml', '-p', 'length:=0.8',
                                  '-p', 'cart_mass:=2.0', '-p', 'real_time_factor:=0.0',

@@ -26,7 +26,8 @@ from nh_sim.control.energy_shaping import GainError
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes.stabiliser_node import SPECS, make_law
 from nh_sim.simulation import Simulation
-from rcl_interfaces.srv import GetParameters
+from rcl_interfaces.srv import GetParameters, SetParametersAtomically
+from rclpy.parameter import Parameter
 from rosutil import (REPO, NodeProcess, diagnostics_of, run_to_exit, shipped_parameters,
                      stamp_seconds, started, stop_all)
 
@@ -279,6 +280,18 @@ def test_kappa_as_a_margin_over_its_bound_follows_the_plant(cart):
         refused = cart.set(kappa_margin=0.0)
         assert not refused.successful and 'must exceed' in refused.reason, refused
         assert 'must be 0 (off) or > 1' in cart.set(kappa_margin=1.0).reason
+        # an explicit kappa while the margin is on would do nothing: refused, naming the fix
+        refused = cart.set(kappa=50.0)
+        assert not refused.successful and refused.reason == (
+            'kappa is not used while kappa_margin is 2 (it makes kappa 2 times its bound, '
+            'following the plant): give kappa with kappa_margin 0 (-p kappa_margin:=0.0)')
+        both = SetParametersAtomically.Request(parameters=[  # both at once: taken
+            Parameter('kappa', value=50.0).to_parameter_msg(),
+            Parameter('kappa_margin', value=0.0).to_parameter_msg()])
+        assert cart.probe.call(SetParametersAtomically,
+                               f'{cart.namespace}/stabiliser/set_parameters_atomically',
+                               both).result.successful
+        assert cart.status()['gains_in_force'] == 'kappa=50'
     finally:
         assert cart.set(cart_mass=1.0, kappa_margin=0.0).successful
 

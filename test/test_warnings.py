@@ -7,6 +7,8 @@ node started as a user starts it (console script, shipped config, a slip of the 
   simulator and in a controller (the check is the shared start-up's);
 - a run-time set of a parameter the node does not have is refused naming it;
 - a ``-p`` list mixing integers and floats is taken as doubles (rcl alone refuses it);
+- a gain given while its margin sets it (``-p kappa:=40.0`` with the shipped
+  ``kappa_margin: 2.0``) says that it is not used and how to give it;
 - a controller beside another plant's simulator (the stabiliser's cart config beside
   satellite_sim) names the ``system`` whose joints it sees and its shipped pairing.
 """
@@ -47,7 +49,8 @@ def started(module_probe):
                                '-p', 'max_sped:=1.0'),
         'satellite_sim': NodeProcess('satellite_sim', '-r', f'__ns:={NS}/t',
                                      *config('satellite_sim')),
-        'stabiliser': NodeProcess('stabiliser', '-r', f'__ns:={NS}/t', *config('stabiliser')),
+        'stabiliser': NodeProcess('stabiliser', '-r', f'__ns:={NS}/t', *config('stabiliser'),
+                                  '-p', 'kappa:=40.0'),
     }
     diagnostics = module_probe.listen(DiagnosticArray, '/diagnostics')
     try:
@@ -111,6 +114,15 @@ def test_a_controller_beside_another_plant_names_the_system_that_fits(module_pro
     assert ("joint_states lacks the joint(s) ['cart', 'pendulum'] of the plant: these are the "
             "joints of system satellite; start with -p system:=satellite or --params-file "
             "config/stabiliser_satellite.yaml") in status['_message'], status
+
+
+def test_a_gain_its_margin_overrules_says_so(module_probe, started):
+    processes, diagnostics = started
+    text = ('kappa ignored: kappa is not used while kappa_margin is 2 (it makes kappa 2 times '
+            'its bound, following the plant): give kappa with kappa_margin 0 '
+            '(-p kappa_margin:=0.0)')
+    warned(module_probe, diagnostics, f'{NS}/t/stabiliser', text)
+    assert processes['stabiliser'].output().count(text) == 1
 
 
 def test_a_mixed_integer_and_float_list_is_taken_as_doubles(module_probe, started):

@@ -137,6 +137,17 @@ EQUILIBRIA = {
 }
 
 
+MARGINS = {'kappa': 'kappa_margin', 'rotor_gain': 'rotor_gain_margin'}  # gain: its margin
+
+
+def overruled_gain(gain: str, values) -> str:
+    """Why an explicit ``gain`` cannot take effect while its margin is on (``values``)."""
+    margin = MARGINS[gain]
+    return (f'{gain} is not used while {margin} is {values[margin]:g} (it makes {gain} '
+            f'{values[margin]:g} times its bound, following the plant): give {gain} with '
+            f'{margin} 0 (-p {margin}:=0.0)')
+
+
 def gains_in_force(model, values) -> dict:
     """``values`` with the gains given as margins over their plant-dependent bounds made
     absolute for ``model``: κ = kappa_margin × M/m, k = rotor_gain_margin × (1 − I3/λ2)."""
@@ -203,6 +214,9 @@ class StabiliserNode(GuardedNode):
         problem = self._take(values)
         if problem is not None:
             raise ParameterError(*problem)
+        for gain, margin in MARGINS.items():  # a start-up override its margin overrules
+            if values[margin] and gain in self._parameter_overrides:
+                self.warn_once(f'{gain} ignored', f'{gain} ignored: ' + overruled_gain(gain, values))
         self._invalid = None  # why the plant in force makes the law invalid
         self._plant = PlantParameters(self, [p.name for p in self._model_class.parameters],
                                       values, values['plant_node'], values['plant_source'],
@@ -254,6 +268,10 @@ class StabiliserNode(GuardedNode):
     def _on_set_parameters(self, parameters) -> SetParametersResult:
         reason = refusal(self._specs, parameters)
         changed = {p.name: p.value for p in parameters}
+        if reason is None:
+            reason = next((overruled_gain(gain, self._values | changed) for gain in MARGINS
+                           if gain in changed and (self._values | changed)[MARGINS[gain]]),
+                          None)
         if reason is None and self._plant.source != 'own':  # the own plant: the fallback
             own = self._plant.own | {k: v for k, v in changed.items() if k in self._plant.own}
             try:
