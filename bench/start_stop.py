@@ -14,6 +14,16 @@ different executables in different domains run side by side); run as
 
 in a private domain (the network rule: ``ROS_DOMAIN_ID``, discovery on localhost).
 Prints one line per executable and signal, and every failing cycle's output.
+
+``--together N`` (issue 32) stops many at once instead: N cycles, each starting every
+chosen executable (18 by default: all but the recorder, which has its file to close)
+in a namespace and process group of its own, waiting until all are in the graph, a
+random 0–0.3 s, then SIGINT to every group at once; per cycle it prints the slowest
+exit, and at the end the worst stop times with their exit codes and the count of
+hangs (a stop longer than main.SHUTDOWN_LIMIT, or a process killed after 20 s). It is
+CPU-heavy (18 processes on this machine kind's 2 cores): run it under ``nice -n 10``::
+
+    nice -n 10 ./dev bench start_stop --together 200
 """
 
 from __future__ import annotations
@@ -35,6 +45,8 @@ os.environ.pop('ROS_STATIC_PEERS', None)
 
 import rclpy  # noqa: E402
 
+from nh_sim.main import SHUTDOWN_LIMIT  # noqa: E402
+
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 NEEDS = {  # what an executable needs to start at all (else it refuses, code 2)
@@ -48,17 +60,22 @@ def executables() -> list[str]:
     return re.findall(r"'(\w+)'", text[text.index('executables = ['):text.index(']')])
 
 
+def command(executable: str, ns: str, workdir: str) -> list[str]:
+    """The command line that starts ``executable`` in namespace ``ns`` as a user does."""
+    args = ['-r', f'__ns:=/{ns}', *NEEDS.get(executable, [])]
+    if executable == 'recorder':
+        args += ['-p', f'output:={workdir}/{ns}.mcap']
+    return [str(BIN / executable), '--ros-args', *args]
+
+
 def cycle(executable: str, sig: signal.Signals, index: int, probe, workdir: str,
           up_timeout: float = 60.0, exit_timeout: float = 20.0):
     """(outcome, output): outcome 'ok', 'refused', 'hang', 'not up' or 'code N'."""
     ns = f'start_stop_{os.getpid()}_{sig.name.lower()}_{index}'
     with tempfile.TemporaryFile(mode='w+') as log:
-        args = ['-r', f'__ns:=/{ns}', *NEEDS.get(executable, [])]
-        if executable == 'recorder':
-            args += ['-p', f'output:={workdir}/{ns}.mcap']
         process = subprocess.Popen(
-            [str(BIN / executable), '--ros-args', *args], stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-            start_new_session=True, cwd=workdir)
+            command(executable, ns, workdir), stdout=log, stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL, start_new_session=True, cwd=workdir)
         deadline = time.monotonic() + up_timeout
         up = False
         while time.monotonic() < deadline and process.poll() is None:
@@ -91,17 +108,110 @@ def cycle(executable: str, sig: signal.Signals, index: int, probe, workdir: str,
     return 'ok', output
 
 
+def together(executables: list[str], index: int, probe, workdir: str,
+             up_timeout: float = 120.0, exit_timeout: float = 20.0):
+    """One cycle of ``--together``: every executable started, all in the graph, SIGINT
+    to all at once. A list of (executable, outcome, seconds to exit, code, output) with
+    outcome as :func:`cycle`'s ('hang': over SHUTDOWN_LIMIT or killed)."""
+    logs, processes, names = {}, {}, {}
+    for executable in executables:
+        names[executable] = f'together_{os.getpid()}_{index}_{executable}'
+        logs[executable] = tempfile.TemporaryFile(mode='w+')
+        processes[executable] = subprocess.Popen(
+            command(executable, names[executable], workdir), stdout=logs[executable],
+            stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, start_new_session=True,
+            cwd=workdir)
+    wanted = {(executable, f'/{names[executable]}') for executable in executables}
+    deadline = time.monotonic() + up_timeout
+    up = False
+    while time.monotonic() < deadline and all(p.poll() is None for p in processes.values()):
+        if wanted <= set(probe.get_node_names_and_namespaces()):
+            up = True
+            break
+        time.sleep(0.05)
+    if up:
+        time.sleep(random.uniform(0.0, 0.3))
+    signalled = time.monotonic()
+    for process in processes.values():
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGINT)
+    exited = {}
+    while len(exited) < len(processes) and time.monotonic() < signalled + exit_timeout:
+        for executable, process in processes.items():
+            if executable not in exited and process.poll() is not None:
+                exited[executable] = time.monotonic() - signalled
+        time.sleep(0.01)
+    results = []
+    for executable, process in processes.items():
+        if executable not in exited:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+        logs[executable].seek(0)
+        output = logs[executable].read()
+        logs[executable].close()
+        seconds, code = exited.get(executable), process.returncode
+        if seconds is None or seconds > SHUTDOWN_LIMIT:
+            outcome = 'hang'
+        elif code == 2:
+            outcome = 'refused'
+        elif not up:
+            outcome = 'not up'
+        elif code != 0:
+            outcome = f'code {code}'
+        elif FAILURE.search(output):
+            outcome = 'failure printed'
+        else:
+            outcome = 'ok'
+        results.append((executable, outcome, seconds, None if seconds is None else code,
+                        output))
+    return results
+
+
+def run_together(options, probe, workdir: str) -> int:
+    """``--together``: the cycles, one line each, then the worst stops and the counts."""
+    executables = [e for e in options.executables if e != 'recorder'][:18]
+    outcomes, stops, failed = Counter(), [], 0
+    start = time.monotonic()
+    for index in range(options.together):
+        results = together(executables, index, probe, workdir)
+        for executable, outcome, seconds, code, output in results:
+            outcomes[outcome] += 1
+            stops.append((float('inf') if seconds is None else seconds, executable, index,
+                          code))
+            if outcome != 'ok':
+                failed += 1
+                print(f'--- cycle {index} {executable}: {outcome} after {seconds} s\n'
+                      f'{output[-3000:]}', flush=True)
+        slowest = max(results, key=lambda r: float('inf') if r[2] is None else r[2])
+        print(f'cycle {index}: {len(results)} stopped, slowest {slowest[0]} '
+              f'{slowest[2] if slowest[2] is None else round(slowest[2], 2)} s '
+              f'(code {slowest[3]}); so far {dict(outcomes)}', flush=True)
+    times = sorted(s[0] for s in stops)
+    print(f'\n{options.together} cycles of {len(executables)} executables stopped at once '
+          f'(SIGINT) in {time.monotonic() - start:.0f} s: {dict(outcomes)}; stop time median '
+          f'{times[len(times) // 2]:.2f} s, 99th percentile {times[int(0.99 * len(times))]:.2f} s'
+          f'; hangs (over {SHUTDOWN_LIMIT:g} s or killed): {outcomes["hang"]}')
+    print('| stop time (s) | executable | cycle | exit code |\n|---|---|---|---|')
+    for seconds, executable, index, code in sorted(stops, reverse=True)[:10]:
+        print(f'| {seconds:.2f} | {executable} | {index} | {code} |')
+    return 1 if failed else 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--cycles', type=int, default=20)
     parser.add_argument('--executables', nargs='*', default=executables())
     parser.add_argument('--signals', nargs='*', default=['INT', 'TERM'])
+    parser.add_argument('--together', type=int, default=0, metavar='N',
+                        help='N cycles of 18 executables stopped at once (SIGINT)')
     options = parser.parse_args()
     rclpy.init()
     probe = rclpy.create_node(f'start_stop_probe_{os.getpid()}')
     failed = 0
     try:
         with tempfile.TemporaryDirectory() as workdir:
+            if options.together:
+                return run_together(options, probe, workdir)
             for executable in options.executables:
                 for name in options.signals:
                     sig = signal.Signals[f'SIG{name}']
