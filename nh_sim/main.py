@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import faulthandler
+import os
 import signal
 import sys
+import threading
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
@@ -23,6 +25,20 @@ from nh_sim.nodes.parameters import ParameterError, mixed_lists_as_doubles, unkn
 
 STOP_LATENCY = 0.1  # s: at most this long from SIGINT/SIGTERM to the end of the spin
 SHUTDOWN_LIMIT = 10.0  # s: at most this long from the end of the spin to the exit
+HELD_GRACE = 2.0  # s: past SHUTDOWN_LIMIT, a teardown stuck holding the GIL ends (code 1)
+STUCK = ('{executable}: stopped; the middleware did not finish its teardown in {limit:g} s '
+         '(Fast DDS deleting its participant waits for a discovery callback that waits for '
+         'it: eProsima/Fast-DDS#6513), exiting without it')
+
+
+def _exit_stuck(executable: str) -> None:
+    """The bounded exit of a teardown stuck in the middleware outside the GIL (the
+    participant's deletion, :func:`nh_sim.nodes.guarded.finalise_without_gil`): the node
+    is gone from the graph by then, only Fast DDS's participant is left (its peers drop it
+    at its lease's end), so the stop succeeded: one line, exit code 0."""
+    print(STUCK.format(executable=executable, limit=SHUTDOWN_LIMIT), file=sys.stderr,
+          flush=True)
+    os._exit(0)
 
 
 class StopRequest:
@@ -91,14 +107,19 @@ def run_node(executable: str, make_node, args=None) -> int:
         while not stop.requested and executor.context.ok():
             executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
-        # bounded: a teardown stuck in the middleware (seen twice: 30 s in rcl's node
-        # destruction, 17 nodes stopped at once on a loaded machine) ends the process
-        # after SHUTDOWN_LIMIT s with every thread's stack on stderr and exit code 1
-        faulthandler.dump_traceback_later(SHUTDOWN_LIMIT, exit=True)
+        # bounded: stuck in the participant's deletion (Fast-DDS#6513, about 1 stop in
+        # 200 with 18 nodes stopped at once), the process ends after SHUTDOWN_LIMIT s with
+        # one line and exit code 0 (_exit_stuck); stuck anywhere else, holding the GIL,
+        # HELD_GRACE s later with every thread's stack on stderr and exit code 1
+        faulthandler.dump_traceback_later(SHUTDOWN_LIMIT + HELD_GRACE, exit=True)
+        stuck = threading.Timer(SHUTDOWN_LIMIT, _exit_stuck, (executable,))
+        stuck.daemon = True
+        stuck.start()
         if executor is not None:
             executor.shutdown(timeout_sec=1.0)
         destroy_nodes(rclpy.get_default_context())
         rclpy.try_shutdown()
+        stuck.cancel()
         faulthandler.cancel_dump_traceback_later()
     return 0
 

@@ -14,12 +14,18 @@ nodes check and refuse them. This is the net under everything else.
 Input that does nothing is said once, naming the fix (:meth:`GuardedNode.warn_once`):
 logged once and kept in :attr:`GuardedNode.warnings` for the node's diagnostics. A
 set of a parameter the node does not have is refused naming it and the nearest name.
+
+A node is destroyed with its rcl node finalised outside the GIL (:meth:`GuardedNode.
+destroy_node`), so that a teardown stuck in the middleware can be bounded from Python
+(:func:`nh_sim.main.run_node`).
 """
 
 from __future__ import annotations
 
+import ctypes
 import functools
 import traceback
+import warnings
 import weakref
 from collections import Counter
 
@@ -31,6 +37,32 @@ from nh_sim.nodes.parameters import unknown_parameter
 
 
 _LIVE = weakref.WeakSet()  # every GuardedNode built and not yet destroyed
+
+
+def finalise_without_gil(pointer: int) -> None:
+    """``rcl_node_fini`` of the rcl node at ``pointer`` (``Node.handle.pointer``), its
+    rosout publisher first, as rclpy's own deleter does, through ctypes, which releases
+    the GIL while rcl runs.
+
+    Why: the rmw node of the context's last node takes Fast DDS's participant with it
+    (rmw_fastrtps ``decrement_context_impl_ref_count`` -> ``destroy_participant`` ->
+    ``DomainParticipant::set_listener(nullptr)``). ``set_listener`` waits, with no
+    timeout, until no participant-listener callback is in flight
+    (``cv_gs_.wait_until(steady_clock::time_point::max())``, Fast DDS 2.14.5). The wheels
+    are built on glibc 2.28, which has no ``pthread_cond_clockwait``: libstdc++ turns the
+    steady deadline into a system-clock one, the sum overflows, ``pthread_cond_timedwait``
+    gets a negative ``tv_nsec`` and returns EINVAL at once *without releasing the mutex*
+    ``mtx_gs_``, and the wait loops. The discovery callback in flight (another process's
+    node leaving) needs that mutex to say it is done (``~Sentry``): neither ever goes on
+    (eProsima/Fast-DDS#6513). rclpy makes that call holding the GIL, so no Python thread
+    could end the process; through ctypes one can (main.run_node)."""
+    rcl = ctypes.CDLL('librcl.so')  # the one rclpy loaded (same soname)
+    for function in (rcl.rcl_logging_rosout_fini_publisher_for_node, rcl.rcl_node_fini):
+        function.argtypes, function.restype = [ctypes.c_void_p], ctypes.c_int
+        code = function(pointer)
+        if code:
+            rcl.rcutils_reset_error()
+            warnings.warn(f'{function.__name__} returned {code}', RuntimeWarning)
 
 
 def destroy_nodes(context) -> None:
@@ -53,8 +85,18 @@ class GuardedNode(Node):
         _LIVE.add(self)
 
     def destroy_node(self) -> None:
+        """rclpy's, with the rcl node finalised by :func:`finalise_without_gil`: the
+        handle is held in use while rclpy destroys the node's entities, so rclpy leaves the
+        rcl node itself to that; on the way out rclpy finalises it again, a no-op for rcl
+        except its rosout step, which finds the node gone and says so (silenced here)."""
+        if self not in _LIVE:
+            return super().destroy_node()
         _LIVE.discard(self)
-        super().destroy_node()
+        with warnings.catch_warnings():
+            warnings.filterwarnings('ignore', 'Failed to fini rosout publisher', RuntimeWarning)
+            with self.handle:
+                super().destroy_node()
+                finalise_without_gil(self.handle.pointer)
 
     def create_steady_timer(self, period: float, callback):
         """A timer on the steady clock: it fires whatever the node's clock says (with
