@@ -19,8 +19,10 @@ Prints one line per executable and signal, and every failing cycle's output.
 chosen executable (18 by default: all but the recorder, which has its file to close)
 in a namespace and process group of its own, waiting until all are in the graph, a
 random 0–0.3 s, then SIGINT to every group at once; per cycle it prints the slowest
-exit, and at the end the worst stop times with their exit codes and the count of
-hangs (a stop longer than main.SHUTDOWN_LIMIT, or a process killed after 20 s). It is
+exit, and at the end the worst stop times with their exit codes, the count of stops
+slower than main.SHUTDOWN_LIMIT from the signal, of hangs (no exit in 30 s: killed) and
+of teardowns stuck in Fast DDS that the process bounded (its line naming
+eProsima/Fast-DDS#6513, exit code 0; before that bound, faulthandler's exit code 1). It is
 CPU-heavy (18 processes on this machine kind's 2 cores): run it under ``nice -n 10``::
 
     nice -n 10 ./dev bench start_stop --together 200
@@ -53,6 +55,7 @@ NEEDS = {  # what an executable needs to start at all (else it refuses, code 2)
     'declared_sim': ['-p', f'system_file:={REPO / "systems" / "knife_edge.yaml"}'],
 }
 FAILURE = re.compile(r'Traceback|\[ERROR\]|cannot start|Segmentation|Aborted|terminate called')
+STUCK = 'eProsima/Fast-DDS#6513'  # the line of a teardown bounded by main.run_node
 
 
 def executables() -> list[str]:
@@ -109,10 +112,10 @@ def cycle(executable: str, sig: signal.Signals, index: int, probe, workdir: str,
 
 
 def together(executables: list[str], index: int, probe, workdir: str,
-             up_timeout: float = 120.0, exit_timeout: float = 20.0):
+             up_timeout: float = 120.0, exit_timeout: float = 30.0):
     """One cycle of ``--together``: every executable started, all in the graph, SIGINT
     to all at once. A list of (executable, outcome, seconds to exit, code, output) with
-    outcome as :func:`cycle`'s ('hang': over SHUTDOWN_LIMIT or killed)."""
+    outcome as :func:`cycle`'s, or 'stuck, bounded' (:data:`STUCK` said, code 0)."""
     logs, processes, names = {}, {}, {}
     for executable in executables:
         names[executable] = f'together_{os.getpid()}_{index}_{executable}'
@@ -150,8 +153,10 @@ def together(executables: list[str], index: int, probe, workdir: str,
         output = logs[executable].read()
         logs[executable].close()
         seconds, code = exited.get(executable), process.returncode
-        if seconds is None or seconds > SHUTDOWN_LIMIT:
+        if seconds is None:
             outcome = 'hang'
+        elif code == 0 and STUCK in output:
+            outcome = 'stuck, bounded'
         elif code == 2:
             outcome = 'refused'
         elif not up:
@@ -190,7 +195,9 @@ def run_together(options, probe, workdir: str) -> int:
     print(f'\n{options.together} cycles of {len(executables)} executables stopped at once '
           f'(SIGINT) in {time.monotonic() - start:.0f} s: {dict(outcomes)}; stop time median '
           f'{times[len(times) // 2]:.2f} s, 99th percentile {times[int(0.99 * len(times))]:.2f} s'
-          f'; hangs (over {SHUTDOWN_LIMIT:g} s or killed): {outcomes["hang"]}')
+          f'; over {SHUTDOWN_LIMIT:g} s: {sum(t > SHUTDOWN_LIMIT for t in times)}; hangs '
+          f'(killed after 30 s): {outcomes["hang"]}; stuck in Fast DDS and bounded: '
+          f'{outcomes["stuck, bounded"]}')
     print('| stop time (s) | executable | cycle | exit code |\n|---|---|---|---|')
     for seconds, executable, index, code in sorted(stops, reverse=True)[:10]:
         print(f'| {seconds:.2f} | {executable} | {index} | {code} |')

@@ -1,0 +1,72 @@
+"""The end of a node (issue 32, item 4): its rcl node is finalised outside the GIL
+(:func:`nh_sim.nodes.guarded.finalise_without_gil`), so that a teardown stuck in Fast DDS
+(eProsima/Fast-DDS#6513) ends the process after ``SHUTDOWN_LIMIT`` with one line and
+exit code 0 (:func:`nh_sim.main.run_node`). The hang itself strikes about once in a few
+hundred stops of 18 nodes at once: bench/start_stop.py ``--together`` shows it, not the
+suite; here a finalisation that blocks in native code stands in for it.
+"""
+
+import os
+import signal
+import subprocess
+import sys
+import warnings
+
+import rclpy
+from rclpy.exceptions import InvalidHandle
+import pytest
+from std_msgs.msg import String
+
+from nh_sim.main import HELD_GRACE, SHUTDOWN_LIMIT, STUCK
+from nh_sim.nodes.guarded import GuardedNode
+
+# disk_sim whose rcl node's finalisation blocks in native code, the GIL released, as
+# rcl_node_fini does when Fast DDS's participant deletion spins
+BLOCKED = '''
+import ctypes, sys
+import nh_sim.nodes.guarded as guarded
+guarded.finalise_without_gil = lambda pointer: ctypes.CDLL(None).pause()
+from nh_sim.main import disk_sim
+sys.exit(disk_sim())
+'''
+
+
+def test_a_destroyed_node_leaves_the_graph_and_says_nothing(ros_context):
+    watcher = rclpy.create_node('teardown_watcher', context=ros_context)
+    node = GuardedNode('teardown_node', context=ros_context)
+    node.create_publisher(String, 'teardown_topic', 1)
+    node.get_logger().info('on /rosout')  # its rosout publisher is in use
+    assert 'teardown_node' in watcher.get_node_names()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter('always')
+        node.destroy_node()
+        node.destroy_node()  # again: nothing to do
+    assert [str(w.message) for w in caught] == []
+    assert 'teardown_node' not in watcher.get_node_names()
+    with pytest.raises(InvalidHandle):
+        with node.handle:
+            pass
+    node.get_logger().info('after its end: no publisher to take it, no crash')
+    watcher.destroy_node()
+
+
+def test_a_teardown_stuck_outside_the_gil_ends_with_one_line_and_code_0(probe, tmp_path):
+    namespace = '/teardown_stuck'
+    process = subprocess.Popen(
+        [sys.executable, '-c', BLOCKED, '--ros-args', '-r', f'__ns:={namespace}'],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+        start_new_session=True, text=True, cwd=tmp_path)
+    try:
+        probe.wait_for(lambda: ('disk_sim', namespace) in
+                       probe.node.get_node_names_and_namespaces()
+                       or process.poll() is not None, 60.0, 'disk_sim in the graph')
+        os.killpg(process.pid, signal.SIGINT)
+        output, _ = process.communicate(timeout=SHUTDOWN_LIMIT + HELD_GRACE + 30.0)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.communicate()
+    expected = STUCK.format(executable='disk_sim', limit=SHUTDOWN_LIMIT)
+    assert process.returncode == 0, output
+    assert output.splitlines()[-1] == expected, output
+    assert 'Timeout' not in output and 'Traceback' not in output, output
