@@ -31,14 +31,15 @@ STUCK = ('{executable}: stopped; the middleware did not finish its teardown in {
          'it: eProsima/Fast-DDS#6513), exiting without it')
 
 
-def _exit_stuck(executable: str) -> None:
+def _exit_stuck(executable: str, code: int) -> None:
     """The bounded exit of a teardown stuck in the middleware outside the GIL (the
     participant's deletion, :func:`nh_sim.nodes.guarded.finalise_without_gil`): the node
     is gone from the graph by then, only Fast DDS's participant is left (its peers drop it
-    at its lease's end), so the stop succeeded: one line, exit code 0."""
+    at its lease's end), so the process ends as it would have: one line, exit ``code``
+    (0 after a stop, 2 after a refused start)."""
     print(STUCK.format(executable=executable, limit=SHUTDOWN_LIMIT), file=sys.stderr,
           flush=True)
-    os._exit(0)
+    os._exit(code)
 
 
 class StopRequest:
@@ -83,7 +84,7 @@ def run_node(executable: str, make_node, args=None) -> int:
     """
     faulthandler.enable()  # a crash in native code still says where (stderr)
     stop = StopRequest()
-    node, executor = None, None
+    node, executor, code = None, None, 0
     try:
         try:
             rclpy.init(args=mixed_lists_as_doubles(sys.argv if args is None else args),
@@ -94,25 +95,25 @@ def run_node(executable: str, make_node, args=None) -> int:
                 node.warn_once(text, text)
         except (ParameterError, SystemFileError) as error:
             print(f'{executable}: {error}', file=sys.stderr)
-            return 2
+            return (code := 2)
         except KeyboardInterrupt:
             return 0  # a second signal while building
         except Exception as error:  # noqa: BLE001 -- one line, not a traceback
             reason = ' '.join(str(error).split()) or type(error).__name__
             print(f'{executable}: cannot start: {type(error).__name__}: {reason}',
                   file=sys.stderr)
-            return 2
+            return (code := 2)
         stop.building = False
         executor.add_node(node)
         while not stop.requested and executor.context.ok():
             executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
-        # bounded: stuck in the participant's deletion (Fast-DDS#6513, about 1 stop in
-        # 200 with 18 nodes stopped at once), the process ends after SHUTDOWN_LIMIT s with
-        # one line and exit code 0 (_exit_stuck); stuck anywhere else, holding the GIL,
-        # HELD_GRACE s later with every thread's stack on stderr and exit code 1
+        # bounded: stuck in the participant's deletion (Fast-DDS#6513: rare, with many
+        # nodes stopped at once), the process ends after SHUTDOWN_LIMIT s with one line
+        # and the exit code it would have had (_exit_stuck); stuck anywhere else, holding
+        # the GIL, HELD_GRACE s later with every thread's stack on stderr and exit code 1
         faulthandler.dump_traceback_later(SHUTDOWN_LIMIT + HELD_GRACE, exit=True)
-        stuck = threading.Timer(SHUTDOWN_LIMIT, _exit_stuck, (executable,))
+        stuck = threading.Timer(SHUTDOWN_LIMIT, _exit_stuck, (executable, code))
         stuck.daemon = True
         stuck.start()
         if executor is not None:

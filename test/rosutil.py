@@ -331,8 +331,8 @@ class NodeProcess:
 def stop_all(processes) -> list[int]:
     """Stop ``processes`` (NodeProcess) one after the other (:meth:`NodeProcess.stop`);
     their exit codes, in order. Not all at once: with 17 or 18 nodes sent SIGINT together
-    on a loaded machine, one hung 30 s in rcl's node destruction (twice in about 440 such
-    stops: once in a suite run, once in a loop)."""
+    on a loaded machine, one may be stuck in Fast DDS's participant deletion
+    (eProsima/Fast-DDS#6513; bounded at 10 s, doc/interface.md), which a test need not wait for."""
     return [process.stop() for process in processes]
 
 
