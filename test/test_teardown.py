@@ -1,9 +1,9 @@
-"""The end of a node (issue 32, item 4): its rcl node is finalised outside the GIL
-(:func:`nh_sim.nodes.guarded.finalise_without_gil`), so that a teardown stuck in Fast DDS
-(eProsima/Fast-DDS#6513) ends the process after ``SHUTDOWN_LIMIT`` with one line and
-exit code 0 (:func:`nh_sim.main.run_node`). The hang itself strikes about once in a few
-hundred stops of 18 nodes at once: bench/start_stop.py ``--together`` shows it, not the
-suite; here a finalisation that blocks in native code stands in for it.
+"""The end of a node (issue 32, item 4): its rcl node and entities are finalised outside
+the GIL (:func:`nh_sim.nodes.guarded.finalise_without_gil`), so that a teardown stuck in
+Fast DDS (eProsima/Fast-DDS#6513) ends the process after ``SHUTDOWN_LIMIT`` with one line
+and exit code 0 (:func:`nh_sim.main.run_node`). The hang itself is rare, with many nodes
+stopped at once: bench/start_stop.py ``--together`` looks for it, not the suite; here a
+finalisation that blocks in native code stands in for it.
 """
 
 import os
@@ -16,16 +16,17 @@ import rclpy
 from rclpy.exceptions import InvalidHandle
 import pytest
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
 from nh_sim.main import HELD_GRACE, SHUTDOWN_LIMIT, STUCK
 from nh_sim.nodes.guarded import GuardedNode
 
-# disk_sim whose rcl node's finalisation blocks in native code, the GIL released, as
+# disk_sim whose first rcl finalisation blocks in native code, the GIL released, as
 # rcl_node_fini does when Fast DDS's participant deletion spins
 BLOCKED = '''
 import ctypes, sys
 import nh_sim.nodes.guarded as guarded
-guarded.finalise_without_gil = lambda pointer: ctypes.CDLL(None).pause()
+guarded.finalise_without_gil = lambda function, *pointers: ctypes.CDLL(None).pause()
 from nh_sim.main import disk_sim
 sys.exit(disk_sim())
 '''
@@ -35,6 +36,9 @@ def test_a_destroyed_node_leaves_the_graph_and_says_nothing(ros_context):
     watcher = rclpy.create_node('teardown_watcher', context=ros_context)
     node = GuardedNode('teardown_node', context=ros_context)
     node.create_publisher(String, 'teardown_topic', 1)
+    node.create_subscription(String, 'teardown_topic', lambda msg: None, 1)
+    node.create_service(Trigger, 'teardown_service', lambda request, response: response)
+    node.create_client(Trigger, 'teardown_service')
     node.get_logger().info('on /rosout')  # its rosout publisher is in use
     assert 'teardown_node' in watcher.get_node_names()
     with warnings.catch_warnings(record=True) as caught:
@@ -43,6 +47,8 @@ def test_a_destroyed_node_leaves_the_graph_and_says_nothing(ros_context):
         node.destroy_node()  # again: nothing to do
     assert [str(w.message) for w in caught] == []
     assert 'teardown_node' not in watcher.get_node_names()
+    assert '/teardown_service' not in dict(watcher.get_service_names_and_types())
+    assert '/teardown_topic' not in dict(watcher.get_topic_names_and_types())
     with pytest.raises(InvalidHandle):
         with node.handle:
             pass

@@ -15,13 +15,14 @@ Input that does nothing is said once, naming the fix (:meth:`GuardedNode.warn_on
 logged once and kept in :attr:`GuardedNode.warnings` for the node's diagnostics. A
 set of a parameter the node does not have is refused naming it and the nearest name.
 
-A node is destroyed with its rcl node finalised outside the GIL (:meth:`GuardedNode.
-destroy_node`), so that a teardown stuck in the middleware can be bounded from Python
-(:func:`nh_sim.main.run_node`).
+A node is destroyed with its rcl node and entities finalised outside the GIL
+(:meth:`GuardedNode.destroy_node`), so that a teardown stuck in the middleware can be
+bounded from Python (:func:`nh_sim.main.run_node`).
 """
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import functools
 import traceback
@@ -39,30 +40,37 @@ from nh_sim.nodes.parameters import unknown_parameter
 _LIVE = weakref.WeakSet()  # every GuardedNode built and not yet destroyed
 
 
-def finalise_without_gil(pointer: int) -> None:
-    """``rcl_node_fini`` of the rcl node at ``pointer`` (``Node.handle.pointer``), its
-    rosout publisher first, as rclpy's own deleter does, through ctypes, which releases
-    the GIL while rcl runs.
+# the rcl finalisation of each kind of entity rclpy lists on a node (Node.publishers ...)
+RCL_FINI = {'publishers': 'rcl_publisher_fini', 'subscriptions': 'rcl_subscription_fini',
+            'clients': 'rcl_client_fini', 'services': 'rcl_service_fini'}
 
-    Why: the rmw node of the context's last node takes Fast DDS's participant with it
-    (rmw_fastrtps ``decrement_context_impl_ref_count`` -> ``destroy_participant`` ->
-    ``DomainParticipant::set_listener(nullptr)``). ``set_listener`` waits, with no
-    timeout, until no participant-listener callback is in flight
-    (``cv_gs_.wait_until(steady_clock::time_point::max())``, Fast DDS 2.14.5). The wheels
-    are built on glibc 2.28, which has no ``pthread_cond_clockwait``: libstdc++ turns the
-    steady deadline into a system-clock one, the sum overflows, ``pthread_cond_timedwait``
-    gets a negative ``tv_nsec`` and returns EINVAL at once *without releasing the mutex*
-    ``mtx_gs_``, and the wait loops. The discovery callback in flight (another process's
+
+def finalise_without_gil(function: str, *pointers: int) -> None:
+    """The rcl function ``function`` (``rcl_node_fini``, ``rcl_publisher_fini`` ...) on
+    the rcl objects at ``pointers`` (their handles' ``pointer``), called through ctypes,
+    which releases the GIL while rcl runs; a code other than RCL_RET_OK is warned.
+
+    Why: a teardown can hang in the middleware, and rclpy makes these calls holding the
+    GIL, so that no Python thread could end the process (main.run_node's bound). The one
+    understood: the rmw node of the context's last node takes Fast DDS's participant with
+    it (rmw_fastrtps ``decrement_context_impl_ref_count`` -> ``destroy_participant`` ->
+    ``DomainParticipant::set_listener(nullptr)``), which waits, with no timeout, until no
+    participant-listener callback is in flight (``cv_gs_.wait_until(lock,
+    steady_clock::time_point::max(), ...)``, Fast DDS 2.14.5). The wheels are built on
+    glibc 2.28, which has no ``pthread_cond_clockwait``: libstdc++ moves the steady
+    deadline to the system clock, the sum overflows, ``pthread_cond_timedwait`` gets a
+    negative ``tv_nsec`` and returns EINVAL at once *without releasing the mutex*
+    ``mtx_gs_``, and the wait loops; the discovery callback in flight (another process's
     node leaving) needs that mutex to say it is done (``~Sentry``): neither ever goes on
-    (eProsima/Fast-DDS#6513). rclpy makes that call holding the GIL, so no Python thread
-    could end the process; through ctypes one can (main.run_node)."""
+    (eProsima/Fast-DDS#6513; bench/set_listener_wait.cpp). Another, seen once in
+    ``rmw_destroy_service``, is not understood yet."""
     rcl = ctypes.CDLL('librcl.so')  # the one rclpy loaded (same soname)
-    for function in (rcl.rcl_logging_rosout_fini_publisher_for_node, rcl.rcl_node_fini):
-        function.argtypes, function.restype = [ctypes.c_void_p], ctypes.c_int
-        code = function(pointer)
-        if code:
-            rcl.rcutils_reset_error()
-            warnings.warn(f'{function.__name__} returned {code}', RuntimeWarning)
+    call = getattr(rcl, function)
+    call.argtypes, call.restype = [ctypes.c_void_p] * len(pointers), ctypes.c_int
+    code = call(*pointers)
+    if code:
+        rcl.rcutils_reset_error()
+        warnings.warn(f'{function} returned {code}', RuntimeWarning)
 
 
 def destroy_nodes(context) -> None:
@@ -85,18 +93,30 @@ class GuardedNode(Node):
         _LIVE.add(self)
 
     def destroy_node(self) -> None:
-        """rclpy's, with the rcl node finalised by :func:`finalise_without_gil`: the
-        handle is held in use while rclpy destroys the node's entities, so rclpy leaves the
-        rcl node itself to that; on the way out rclpy finalises it again, a no-op for rcl
-        except its rosout step, which finds the node gone and says so (silenced here)."""
+        """rclpy's, with every rcl object that reaches the middleware finalised by
+        :func:`finalise_without_gil`: the node's and its entities' handles are held in use
+        while rclpy destroys them, so rclpy only marks them; each entity is finalised, its
+        handle let go (rclpy's own fini then finds it done: a no-op), then the node's
+        rosout publisher and the node itself, the same way. On the way out rclpy's deleter
+        of the node tries the rosout publisher again, finds the node gone and says so
+        (silenced here: it is done)."""
         if self not in _LIVE:
             return super().destroy_node()
         _LIVE.discard(self)
+        entities = [(entity.handle, fini) for kind, fini in RCL_FINI.items()
+                    for entity in getattr(self, kind)]
         with warnings.catch_warnings():
             warnings.filterwarnings('ignore', 'Failed to fini rosout publisher', RuntimeWarning)
-            with self.handle:
+            with self.handle, contextlib.ExitStack() as held:
+                for handle, _ in entities:
+                    held.enter_context(handle)
                 super().destroy_node()
-                finalise_without_gil(self.handle.pointer)
+                node = self.handle.pointer
+                for handle, fini in entities:
+                    finalise_without_gil(fini, handle.pointer, node)
+                held.close()
+                finalise_without_gil('rcl_logging_rosout_fini_publisher_for_node', node)
+                finalise_without_gil('rcl_node_fini', node)
 
     def create_steady_timer(self, period: float, callback):
         """A timer on the steady clock: it fires whatever the node's clock says (with
