@@ -21,8 +21,8 @@ in a namespace and process group of its own, waiting until all are in the graph,
 random 0–0.3 s, then SIGINT to every group at once; per cycle it prints the slowest
 exit, and at the end the worst stop times with their exit codes, the count of stops
 slower than main.SHUTDOWN_LIMIT from the signal, of hangs (no exit in 30 s: killed) and
-of teardowns stuck in Fast DDS that the process bounded (its line naming
-eProsima/Fast-DDS#6513, exit code 0; before that bound, faulthandler's exit code 1). It is
+of teardowns stuck in the middleware that the process bounded (its line naming the rcl
+call, exit code 0; before that bound, faulthandler's exit code 1). It is
 CPU-heavy (18 processes on this machine kind's 2 cores): run it under ``nice -n 10``::
 
     nice -n 10 ./dev bench start_stop --together 200
@@ -55,7 +55,7 @@ NEEDS = {  # what an executable needs to start at all (else it refuses, code 2)
     'declared_sim': ['-p', f'system_file:={REPO / "systems" / "knife_edge.yaml"}'],
 }
 FAILURE = re.compile(r'Traceback|\[ERROR\]|cannot start|Segmentation|Aborted|terminate called')
-STUCK = 'eProsima/Fast-DDS#6513'  # the line of a teardown bounded by main.run_node
+STUCK = 'teardown did not finish'  # the line of a teardown bounded by main.run_node
 
 
 def executables() -> list[str]:
@@ -196,7 +196,7 @@ def run_together(options, probe, workdir: str) -> int:
           f'(SIGINT) in {time.monotonic() - start:.0f} s: {dict(outcomes)}; stop time median '
           f'{times[len(times) // 2]:.2f} s, 99th percentile {times[int(0.99 * len(times))]:.2f} s'
           f'; over {SHUTDOWN_LIMIT:g} s: {sum(t > SHUTDOWN_LIMIT for t in times)}; hangs '
-          f'(killed after 30 s): {outcomes["hang"]}; stuck in Fast DDS and bounded: '
+          f'(killed after 30 s): {outcomes["hang"]}; stuck and bounded: '
           f'{outcomes["stuck, bounded"]}')
     print('| stop time (s) | executable | cycle | exit code |\n|---|---|---|---|')
     for seconds, executable, index, code in sorted(stops, reverse=True)[:10]:

@@ -19,6 +19,7 @@ from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, Generalis
 from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
+from nh_sim.nodes import guarded
 from nh_sim.nodes.guarded import destroy_nodes
 from nh_sim.nodes.parameters import ParameterError, mixed_lists_as_doubles, unknown_overrides
 
@@ -26,19 +27,26 @@ from nh_sim.nodes.parameters import ParameterError, mixed_lists_as_doubles, unkn
 STOP_LATENCY = 0.1  # s: at most this long from SIGINT/SIGTERM to the end of the spin
 SHUTDOWN_LIMIT = 10.0  # s: at most this long from the end of the spin to the exit
 HELD_GRACE = 2.0  # s: past SHUTDOWN_LIMIT, a teardown stuck holding the GIL ends (code 1)
-STUCK = ('{executable}: stopped; the middleware did not finish its teardown in {limit:g} s '
-         '(Fast DDS deleting its participant waits for a discovery callback that waits for '
-         'it: eProsima/Fast-DDS#6513), exiting without it')
+PARTICIPANT = ('Fast DDS deleting its participant waits for a discovery callback that '
+               'waits for it: eProsima/Fast-DDS#6513')  # the known hang (guarded.py)
+
+
+def stuck_line(executable: str, function: str | None) -> str:
+    """The one line of a teardown stuck SHUTDOWN_LIMIT s in the rcl ``function``."""
+    where = f'in {function}' + (f', {PARTICIPANT}' if function == 'rcl_node_fini' else '') \
+        if function else 'outside rcl'
+    return (f'{executable}: stopped; its teardown did not finish in {SHUTDOWN_LIMIT:g} s '
+            f'({where}), exiting without it')
 
 
 def _exit_stuck(executable: str, code: int) -> None:
-    """The bounded exit of a teardown stuck in the middleware outside the GIL (the
-    participant's deletion, :func:`nh_sim.nodes.guarded.finalise_without_gil`): the node
-    is gone from the graph by then, only Fast DDS's participant is left (its peers drop it
-    at its lease's end), so the process ends as it would have: one line, exit ``code``
-    (0 after a stop, 2 after a refused start)."""
-    print(STUCK.format(executable=executable, limit=SHUTDOWN_LIMIT), file=sys.stderr,
-          flush=True)
+    """The bounded exit of a teardown stuck in the middleware outside the GIL (an rcl
+    finalisation, :func:`nh_sim.nodes.guarded.finalise_without_gil`): one line naming
+    the call, and the exit ``code`` the process would have had (0 after a stop, 2 after a
+    refused start). Stuck in ``rcl_node_fini`` (Fast DDS's participant deletion), the node
+    and its endpoints have left the graph; only the bare participant stays in its peers'
+    discovery until its lease ends."""
+    print(stuck_line(executable, guarded.finalising), file=sys.stderr, flush=True)
     os._exit(code)
 
 
@@ -108,10 +116,11 @@ def run_node(executable: str, make_node, args=None) -> int:
         while not stop.requested and executor.context.ok():
             executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
-        # bounded: stuck in the participant's deletion (Fast-DDS#6513: rare, with many
-        # nodes stopped at once), the process ends after SHUTDOWN_LIMIT s with one line
-        # and the exit code it would have had (_exit_stuck); stuck anywhere else, holding
-        # the GIL, HELD_GRACE s later with every thread's stack on stderr and exit code 1
+        # bounded: stuck in an rcl finalisation (made outside the GIL, guarded.py; the
+        # known one is Fast DDS's participant deletion, rare, with many nodes stopped at
+        # once), the process ends after SHUTDOWN_LIMIT s with one line and the exit code
+        # it would have had (_exit_stuck); stuck anywhere else, holding the GIL,
+        # HELD_GRACE s later with every thread's stack on stderr and exit code 1
         faulthandler.dump_traceback_later(SHUTDOWN_LIMIT + HELD_GRACE, exit=True)
         stuck = threading.Timer(SHUTDOWN_LIMIT, _exit_stuck, (executable, code))
         stuck.daemon = True

@@ -18,7 +18,7 @@ import pytest
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from nh_sim.main import HELD_GRACE, SHUTDOWN_LIMIT, STUCK
+from nh_sim.main import HELD_GRACE, SHUTDOWN_LIMIT, stuck_line
 from nh_sim.nodes.guarded import GuardedNode
 
 # disk_sim whose first rcl finalisation blocks in native code, the GIL released, as
@@ -26,7 +26,10 @@ from nh_sim.nodes.guarded import GuardedNode
 BLOCKED = '''
 import ctypes, sys
 import nh_sim.nodes.guarded as guarded
-guarded.finalise_without_gil = lambda function, *pointers: ctypes.CDLL(None).pause()
+def blocked(function, *pointers):
+    guarded.finalising = function
+    ctypes.CDLL(None).pause()
+guarded.finalise_without_gil = blocked
 from nh_sim.main import disk_sim
 sys.exit(disk_sim())
 '''
@@ -72,7 +75,7 @@ def test_a_teardown_stuck_outside_the_gil_ends_with_one_line_and_code_0(probe, t
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGKILL)
             process.communicate()
-    expected = STUCK.format(executable='disk_sim', limit=SHUTDOWN_LIMIT)
+    expected = stuck_line('disk_sim', 'rcl_publisher_fini')  # its first
     assert process.returncode == 0, output
     assert output.splitlines()[-1] == expected, output
     assert 'Timeout' not in output and 'Traceback' not in output, output

@@ -40,6 +40,7 @@ from nh_sim.nodes.parameters import unknown_parameter
 _LIVE = weakref.WeakSet()  # every GuardedNode built and not yet destroyed
 
 
+finalising = None  # the rcl function finalise_without_gil is in (main: a stuck teardown)
 # the rcl finalisation of each kind of entity rclpy lists on a node (Node.publishers ...)
 RCL_FINI = {'publishers': 'rcl_publisher_fini', 'subscriptions': 'rcl_subscription_fini',
             'clients': 'rcl_client_fini', 'services': 'rcl_service_fini'}
@@ -63,11 +64,14 @@ def finalise_without_gil(function: str, *pointers: int) -> None:
     ``mtx_gs_``, and the wait loops; the discovery callback in flight (another process's
     node leaving) needs that mutex to say it is done (``~Sentry``): neither ever goes on
     (eProsima/Fast-DDS#6513; bench/set_listener_wait.cpp). Another, seen once in
-    ``rmw_destroy_service``, is not understood yet."""
+    ``rcl_service_fini`` (10 s, the GIL held), is not understood yet."""
+    global finalising
     rcl = ctypes.CDLL('librcl.so')  # the one rclpy loaded (same soname)
     call = getattr(rcl, function)
     call.argtypes, call.restype = [ctypes.c_void_p] * len(pointers), ctypes.c_int
+    finalising = function
     code = call(*pointers)
+    finalising = None
     if code:
         rcl.rcutils_reset_error()
         warnings.warn(f'{function} returned {code}', RuntimeWarning)
