@@ -117,6 +117,18 @@ def together(executables: list[str], index: int, probe, workdir: str,
     to all at once. A list of (executable, outcome, seconds to exit, code, output) with
     outcome as :func:`cycle`'s, or 'stuck, bounded' (:data:`STUCK` said, code 0)."""
     logs, processes, names = {}, {}, {}
+    try:
+        return _together(executables, index, probe, workdir, up_timeout, exit_timeout,
+                         logs, processes, names)
+    finally:  # also on Ctrl-C: no process outlives its cycle
+        for process in processes.values():
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.wait()
+
+
+def _together(executables, index, probe, workdir, up_timeout, exit_timeout, logs,
+              processes, names):
     for executable in executables:
         names[executable] = f'together_{os.getpid()}_{index}_{executable}'
         logs[executable] = tempfile.TemporaryFile(mode='w+')
@@ -175,10 +187,15 @@ def together(executables: list[str], index: int, probe, workdir: str,
 def run_together(options, probe, workdir: str) -> int:
     """``--together``: the cycles, one line each, then the worst stops and the counts."""
     executables = [e for e in options.executables if e != 'recorder'][:18]
-    outcomes, stops, failed = Counter(), [], 0
+    outcomes, stops, failed, done = Counter(), [], 0, 0
     start = time.monotonic()
     for index in range(options.together):
-        results = together(executables, index, probe, workdir)
+        try:
+            results = together(executables, index, probe, workdir)
+        except KeyboardInterrupt:  # Ctrl-C: the table of the cycles done
+            print(f'interrupted in cycle {index}', flush=True)
+            break
+        done += 1
         for executable, outcome, seconds, code, output in results:
             outcomes[outcome] += 1
             stops.append((float('inf') if seconds is None else seconds, executable, index,
@@ -192,7 +209,7 @@ def run_together(options, probe, workdir: str) -> int:
               f'{slowest[2] if slowest[2] is None else round(slowest[2], 2)} s '
               f'(code {slowest[3]}); so far {dict(outcomes)}', flush=True)
     times = sorted(s[0] for s in stops)
-    print(f'\n{options.together} cycles of {len(executables)} executables stopped at once '
+    print(f'\n{done} cycles of {len(executables)} executables stopped at once '
           f'(SIGINT) in {time.monotonic() - start:.0f} s: {dict(outcomes)}; stop time median '
           f'{times[len(times) // 2]:.2f} s, 99th percentile {times[int(0.99 * len(times))]:.2f} s'
           f'; over {SHUTDOWN_LIMIT:g} s: {sum(t > SHUTDOWN_LIMIT for t in times)}; hangs '
