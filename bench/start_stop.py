@@ -46,6 +46,7 @@ os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 os.environ.pop('ROS_STATIC_PEERS', None)
 
 import rclpy  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 from nh_sim.main import SHUTDOWN_LIMIT  # noqa: E402
 
@@ -229,7 +230,7 @@ def main() -> int:
     parser.add_argument('--together', type=int, default=0, metavar='N',
                         help='N cycles of 18 executables stopped at once (SIGINT)')
     options = parser.parse_args()
-    rclpy.init()
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)  # Ctrl-C: KeyboardInterrupt
     probe = rclpy.create_node(f'start_stop_probe_{os.getpid()}')
     failed = 0
     try:
