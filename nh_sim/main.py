@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import faulthandler
+import os
 import signal
 import sys
+import threading
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
@@ -17,12 +19,35 @@ from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, Generalis
 from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
+from nh_sim.nodes import guarded
 from nh_sim.nodes.guarded import destroy_nodes
 from nh_sim.nodes.parameters import ParameterError, mixed_lists_as_doubles, unknown_overrides
 
 
 STOP_LATENCY = 0.1  # s: at most this long from SIGINT/SIGTERM to the end of the spin
 SHUTDOWN_LIMIT = 10.0  # s: at most this long from the end of the spin to the exit
+HELD_GRACE = 2.0  # s: past SHUTDOWN_LIMIT, a teardown stuck holding the GIL ends (code 1)
+PARTICIPANT = ('Fast DDS deleting its participant waits for a discovery callback that '
+               'waits for it: eProsima/Fast-DDS#6513')  # the known hang (guarded.py)
+
+
+def stuck_line(executable: str, function: str | None) -> str:
+    """The one line of a teardown stuck SHUTDOWN_LIMIT s in the rcl ``function``."""
+    where = f'in {function}' + (f', {PARTICIPANT}' if function == 'rcl_node_fini' else '') \
+        if function else 'outside rcl'
+    return (f'{executable}: stopped; its teardown did not finish in {SHUTDOWN_LIMIT:g} s '
+            f'({where}), exiting without it')
+
+
+def _exit_stuck(executable: str, code: int) -> None:
+    """The bounded exit of a teardown stuck in the middleware outside the GIL (an rcl
+    finalisation, :func:`nh_sim.nodes.guarded.finalise_without_gil`): one line naming
+    the call, and the exit ``code`` the process would have had (0 after a stop, 2 after a
+    refused start). Stuck in ``rcl_node_fini`` (Fast DDS's participant deletion), the node
+    and its endpoints have left the graph; only the bare participant stays in its peers'
+    discovery until its lease ends."""
+    print(stuck_line(executable, guarded.finalising), file=sys.stderr, flush=True)
+    os._exit(code)
 
 
 class StopRequest:
@@ -67,7 +92,7 @@ def run_node(executable: str, make_node, args=None) -> int:
     """
     faulthandler.enable()  # a crash in native code still says where (stderr)
     stop = StopRequest()
-    node, executor = None, None
+    node, executor, code = None, None, 0
     try:
         try:
             rclpy.init(args=mixed_lists_as_doubles(sys.argv if args is None else args),
@@ -78,27 +103,33 @@ def run_node(executable: str, make_node, args=None) -> int:
                 node.warn_once(text, text)
         except (ParameterError, SystemFileError) as error:
             print(f'{executable}: {error}', file=sys.stderr)
-            return 2
+            return (code := 2)
         except KeyboardInterrupt:
             return 0  # a second signal while building
         except Exception as error:  # noqa: BLE001 -- one line, not a traceback
             reason = ' '.join(str(error).split()) or type(error).__name__
             print(f'{executable}: cannot start: {type(error).__name__}: {reason}',
                   file=sys.stderr)
-            return 2
+            return (code := 2)
         stop.building = False
         executor.add_node(node)
         while not stop.requested and executor.context.ok():
             executor.spin_once(timeout_sec=STOP_LATENCY)
     finally:
-        # bounded: a teardown stuck in the middleware (seen twice: 30 s in rcl's node
-        # destruction, 17 nodes stopped at once on a loaded machine) ends the process
-        # after SHUTDOWN_LIMIT s with every thread's stack on stderr and exit code 1
-        faulthandler.dump_traceback_later(SHUTDOWN_LIMIT, exit=True)
+        # bounded: stuck in an rcl finalisation (made outside the GIL, guarded.py; the
+        # known one is Fast DDS's participant deletion, rare, with many nodes stopped at
+        # once), the process ends after SHUTDOWN_LIMIT s with one line and the exit code
+        # it would have had (_exit_stuck); stuck anywhere else, holding the GIL,
+        # HELD_GRACE s later with every thread's stack on stderr and exit code 1
+        faulthandler.dump_traceback_later(SHUTDOWN_LIMIT + HELD_GRACE, exit=True)
+        stuck = threading.Timer(SHUTDOWN_LIMIT, _exit_stuck, (executable, code))
+        stuck.daemon = True
+        stuck.start()
         if executor is not None:
             executor.shutdown(timeout_sec=1.0)
         destroy_nodes(rclpy.get_default_context())
         rclpy.try_shutdown()
+        stuck.cancel()
         faulthandler.cancel_dump_traceback_later()
     return 0
 
