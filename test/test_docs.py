@@ -62,7 +62,12 @@ def rendered_dom(page: Path) -> str:
     import tempfile
     with tempfile.TemporaryDirectory() as profile:
         result = subprocess.run(
+            # MathJax typesets in timer-driven chunks: a headless page counts as hidden and
+            # its timers are throttled (the equations page took over 250 s on a loaded
+            # machine, 224 s without throttling there; seconds on a quiet one)
             [CHROMIUM, '--headless', '--no-sandbox', '--disable-gpu',
+             '--disable-background-timer-throttling', '--disable-renderer-backgrounding',
+             '--disable-backgrounding-occluded-windows',
              '--disable-background-networking', '--disable-component-update',
              '--disable-sync', '--no-first-run', '--proxy-server=127.0.0.1:9',
              f'--user-data-dir={profile}', '--dump-dom', page.as_uri()],
