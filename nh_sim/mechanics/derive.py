@@ -132,8 +132,9 @@ class Equations:
         return rates.jacobian(self.state), inputs
 
 
-def parser(declaration: Declaration, extra=(), kept=None):
-    """parse(text, what) -> expression over the declaration's names and ``extra`` ones,
+def parser(declaration: Declaration, extra=(), kept=None, real=True):
+    """parse(text, what) -> expression over the declaration's names and ``extra`` ones
+    (real symbols; without assumptions if not ``real``: sympy derives faster without),
     read by :mod:`nh_sim.mechanics.expressions` (no text reaches sympy's parser);
     :class:`~nh_sim.mechanics.expressions.ExpressionError` names what is refused.
     The definitions named in the declaration's ``kept`` stand for functions of their
@@ -144,7 +145,7 @@ def parser(declaration: Declaration, extra=(), kept=None):
                  *(p.symbol for p in declaration.parameters),
                  *(name for name, _ in declaration.speeds),
                  *(f'u_{name}' for name in declaration.input_names), *extra):
-        known[text] = sp.Symbol(text, real=True)
+        known[text] = sp.Symbol(text, real=True) if real else sp.Symbol(text)
     names = dict(known)
 
     def parse(text: str, what: str):

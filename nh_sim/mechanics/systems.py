@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 
 from nh_sim.mechanics.attitude import Attitude, AttitudeDeclaration
+from nh_sim.mechanics.bodies import (GROUND, ORIGIN, BodiesDeclaration, Body, Frame, Point,
+                                     Steady, Wheel)
 from nh_sim.mechanics.declaration import Declaration, Parameter
 
 _DISK_MASS, _DISK_RADIUS = 1.0, 0.1
@@ -374,3 +376,114 @@ def toda(particles: int) -> Declaration:
 TODA = tuple(toda(n) for n in TODA_SIZES)
 
 ALL += (RIGID_BODY, *TODA)
+
+# The Whipple bicycle of Meijaard, Papadopoulos, Ruina & Schwab (2007), "Linearized
+# dynamics equations for the balance and steer of a bicycle: a benchmark and review",
+# Proc. R. Soc. A 463, 1955–1982: four rigid bodies, the parameters of their Table 1
+# (the benchmark bicycle as defaults) and their axes: x forward, y to the right, z down;
+# the positions are those of the upright reference configuration, from the rear contact.
+
+
+def _bicycle_parameter(name, symbol, default, meaning, unit='m', low=-1e3, high=1e3):
+    return Parameter(name, symbol, default, low, high, unit, meaning)
+
+
+def _inertia(name, symbol, default, meaning, low=1e-9):
+    return Parameter(name, symbol, default, low, 1e6, 'kg m^2', meaning)
+
+
+def _mass(name, symbol, default, meaning):
+    return Parameter(name, symbol, default, -1e6, 1e6, 'kg', meaning,
+                     ' (a mass that is not positive is refused)')
+
+
+WHIPPLE_BICYCLE = BodiesDeclaration(
+    name='whipple_bicycle',
+    title='The Whipple bicycle (Meijaard, Papadopoulos, Ruina & Schwab 2007): four bodies, '
+          'knife-edge wheels rolling without slip',
+    # the rear contact (x, y); the rear frame's yaw ψ, roll φ, pitch θ; the steer δ about
+    # the steer axis; the wheels' rotations θR, θF relative to the frames they turn in
+    coordinates=('x', 'y', 'yaw', 'roll', 'pitch', 'steer', 'rear_wheel', 'front_wheel'),
+    parameters=(
+        _bicycle_parameter('wheelbase', 'w', 1.02, 'w, wheelbase', low=1e-6),
+        _bicycle_parameter('trail', 'c', 0.08, 'c, trail: the steer axis meets the ground c '
+                           'ahead of the front contact'),
+        _bicycle_parameter('steer_axis_tilt', 'lam', math.pi / 10, 'λ, steer axis tilt from '
+                           'the vertical, its top backwards', unit='rad', low=-0.5 * math.pi,
+                           high=0.5 * math.pi),
+        _bicycle_parameter('gravity', 'g', 9.81, 'g, gravitational acceleration', 'm/s^2',
+                           low=0.0),
+        _bicycle_parameter('rear_wheel_radius', 'rR', 0.3, 'rR, rear wheel radius', low=1e-6),
+        _mass('rear_wheel_mass', 'mR', 2.0, 'mR, rear wheel mass'),
+        _inertia('rear_wheel_inertia_xx', 'IRxx', 0.0603, 'IRxx, rear wheel moment of inertia '
+                 'about a diameter'),
+        _inertia('rear_wheel_inertia_yy', 'IRyy', 0.12, 'IRyy, rear wheel moment of inertia '
+                 'about its axle'),
+        _bicycle_parameter('rear_frame_com_x', 'xB', 0.3, 'xB, rear frame and rider mass '
+                           'centre, ahead of the rear contact'),
+        _bicycle_parameter('rear_frame_com_z', 'zB', -0.9, 'zB, rear frame and rider mass '
+                           'centre, below the ground (negative: above)'),
+        _mass('rear_frame_mass', 'mB', 85.0, 'mB, rear frame and rider mass'),
+        _inertia('rear_frame_inertia_xx', 'IBxx', 9.2, 'IBxx, rear frame and rider inertia '
+                 'about its mass centre'),
+        _inertia('rear_frame_inertia_yy', 'IByy', 11.0, 'IByy, rear frame and rider inertia'),
+        _inertia('rear_frame_inertia_zz', 'IBzz', 2.8, 'IBzz, rear frame and rider inertia'),
+        _inertia('rear_frame_inertia_xz', 'IBxz', 2.4, 'IBxz, rear frame and rider product of '
+                 'inertia (the matrix entry)', low=-1e6),
+        _bicycle_parameter('front_frame_com_x', 'xH', 0.9, 'xH, front frame (fork and '
+                           'handlebar) mass centre, ahead of the rear contact'),
+        _bicycle_parameter('front_frame_com_z', 'zH', -0.7, 'zH, front frame mass centre, '
+                           'below the ground (negative: above)'),
+        _mass('front_frame_mass', 'mH', 4.0, 'mH, front frame (fork and handlebar) mass'),
+        _inertia('front_frame_inertia_xx', 'IHxx', 0.05892, 'IHxx, front frame inertia about '
+                 'its mass centre'),
+        _inertia('front_frame_inertia_yy', 'IHyy', 0.06, 'IHyy, front frame inertia'),
+        _inertia('front_frame_inertia_zz', 'IHzz', 0.00708, 'IHzz, front frame inertia'),
+        _inertia('front_frame_inertia_xz', 'IHxz', -0.00756, 'IHxz, front frame product of '
+                 'inertia (the matrix entry)', low=-1e6),
+        _bicycle_parameter('front_wheel_radius', 'rF', 0.35, 'rF, front wheel radius',
+                           low=1e-6),
+        _mass('front_wheel_mass', 'mF', 3.0, 'mF, front wheel mass'),
+        _inertia('front_wheel_inertia_xx', 'IFxx', 0.1405, 'IFxx, front wheel moment of '
+                 'inertia about a diameter'),
+        _inertia('front_wheel_inertia_yy', 'IFyy', 0.28, 'IFyy, front wheel moment of inertia '
+                 'about its axle'),
+    ),
+    frames=(
+        Frame('leaned', GROUND, (('z', 'yaw'), ('x', 'roll'))),
+        Frame('rear_frame', 'leaned', (('y', 'pitch'),)),
+        Frame('rear_wheel', 'rear_frame', (('y', 'rear_wheel'),)),
+        # about the steer axis, down and forwards: at δ = 0 the front frame is the rear's
+        Frame('front_frame', 'rear_frame', ((('sin(lam)', '0', 'cos(lam)'), 'steer'),)),
+        Frame('front_wheel', 'front_frame', (('y', 'front_wheel'),)),
+    ),
+    points=(
+        Point('rear_contact', ORIGIN, ('x', 'y', '0'), GROUND),
+        Point('rear_centre', 'rear_contact', ('0', '0', '-rR'), 'leaned'),
+        Point('rear_frame_com', 'rear_centre', ('xB', '0', 'zB + rR'), 'rear_frame'),
+        # where the steer axis meets the ground in the reference configuration
+        Point('steer_axis', 'rear_centre', ('w + c', '0', 'rR'), 'rear_frame'),
+        Point('front_centre', 'steer_axis', ('-c', '0', '-rF'), 'front_frame'),
+        Point('front_frame_com', 'steer_axis', ('xH - w - c', '0', 'zH'), 'front_frame'),
+    ),
+    bodies=(
+        Body('rear_wheel', 'rear_wheel', 'rear_centre', 'mR',
+             ('IRxx', 'IRyy', 'IRxx', '0', '0', '0'), inertia_frame='rear_frame'),
+        Body('rear_frame', 'rear_frame', 'rear_frame_com', 'mB',
+             ('IBxx', 'IByy', 'IBzz', '0', '0', 'IBxz')),
+        Body('front_frame', 'front_frame', 'front_frame_com', 'mH',
+             ('IHxx', 'IHyy', 'IHzz', '0', '0', 'IHxz')),
+        Body('front_wheel', 'front_wheel', 'front_centre', 'mF',
+             ('IFxx', 'IFyy', 'IFxx', '0', '0', '0'), inertia_frame='front_frame'),
+    ),
+    gravity=('0', '0', 'g'),
+    wheels=(Wheel('rear_wheel', 'rear_centre', 'y', 'rR'),
+            Wheel('front_wheel', 'front_centre', 'y', 'rF', dependent='pitch')),
+    speeds=(('roll_rate', 'roll_dot'), ('steer_rate', 'steer_dot'),
+            ('rear_wheel_rate', 'rear_wheel_dot')),
+    # the paper's f = (Tφ, Tδ): a lean torque on the rear frame about the roll axis, the
+    # steer torque between the frames; and the pedalling torque on the rear wheel
+    inputs=(('lean', 'roll_dot'), ('steer', 'steer_dot'), ('pedal', 'rear_wheel_dot')),
+    # upright straight running at the forward speed v = −θR' rR (§2 of the paper)
+    steady=(Steady('upright', 'v', (('rear_wheel', '-v/rR'),), ('roll', 'steer')),),
+)
