@@ -22,7 +22,8 @@ E(q₀, w, 0) = C₀ᵀ λ₀ (the steady contact forces), and with B(q) the adm
 (δBᵀ E₀ = −B₀ᵀ δCᵀ λ₀ since δC B₀ + C₀ δB = 0), with the perturbations admissible:
 f_q δq = 0 fixes the dependent coordinates, C₀ δq' + D δq = 0 and C₀ δq'' + D δq' = 0,
 D = ∂(C w)/∂q, the dependent rates. E_q' = (∂M/∂q·w) + J − Jᵀ with J = ∂(M w)/∂q, and
-E_q = ∂/∂q [(∂(M w)/∂q) w − ∂T(q, w)/∂q + ∂V/∂q]. Everything is evaluated at q₀ right
+E_q = ∂/∂q [(∂(M w)/∂q) w − ∂T(q, w)/∂q + ∂V/∂q]; (∂(M w)/∂q) w and ∂M/∂q·w vanish,
+since T does not depend on the coordinates w moves. Everything is evaluated at q₀ right
 after it is differentiated, so the sizes stay those of the kinematics.
 """
 
@@ -64,7 +65,8 @@ class Kinematics:
             base = self._position(point.base, f'point {point.name}')
             self.positions[point.name] = base + vector.to_matrix(self.ground)
         self.gravity = sp.Matrix([self.parse(e, 'the gravity') for e in d.gravity])
-        self.kinetic = sp.Add(*(self._body_energy(body) for body in d.bodies))
+        self.body_terms = [self._body_terms(body) for body in d.bodies]
+        self.kinetic = (sp.Matrix(self.q_dot).T * self.momentum(self.q_dot))[0] / 2
         self.potential = -sp.Add(*(self.parse(b.mass, f'body {b.name}: its mass')
                                    * (self.gravity.T * self.positions[b.mass_centre])[0]
                                    for b in d.bodies))
@@ -128,17 +130,23 @@ class Kinematics:
         """Ground components of the velocity of a point at ``position`` (ground components)."""
         return position.jacobian(self.q) * sp.Matrix(self.q_dot)
 
-    def _body_energy(self, body):
-        """½ m v_G·v_G + ½ ω·I·ω, ω in the components of the inertia's frame."""
+    def _body_terms(self, body):
+        """(m, ∂v_G/∂q', ∂ω/∂q', I): v_G in ground components, ω in the components of the
+        inertia's frame, so that T = ½ m v_G·v_G + ½ ω·I·ω."""
         what = f'body {body.name}'
         self._frame_named(body.frame, what)
         axes = self._frame_named(body.inertia_frame or body.frame, what)
-        velocity = self.velocity(self._position(body.mass_centre, what))
+        translation = self._position(body.mass_centre, what).jacobian(self.q)
         xx, yy, zz, xy, yz, zx = (self.parse(e, f'{what}: its inertia') for e in body.inertia)
         inertia = sp.Matrix([[xx, xy, zx], [xy, yy, yz], [zx, yz, zz]])
-        omega = self.omega[body.frame].to_matrix(axes)
-        mass = self.parse(body.mass, f'{what}: its mass')
-        return (mass * (velocity.T * velocity)[0] + (omega.T * inertia * omega)[0]) / 2
+        rotation = self.omega[body.frame].to_matrix(axes).jacobian(self.q_dot)
+        return self.parse(body.mass, f'{what}: its mass'), translation, rotation, inertia
+
+    def momentum(self, rates):
+        """M(q) q' at q' = ``rates`` (columns of them): Σ m Jvᵀ Jv q' + Jωᵀ I Jω q'."""
+        rates = sp.Matrix(rates)
+        return sum((m * jv.T * (jv * rates) + jw.T * (inertia * (jw * rates))
+                    for m, jv, jw, inertia in self.body_terms), sp.zeros(len(self.q), rates.shape[1]))
 
     def _contact(self, wheel):
         """(height of the contact point, its two no-slip rows A_i(q))."""
@@ -151,7 +159,7 @@ class Kinematics:
                              f'one of {AXES}')
         if any(e != 0 for e in self.gravity[:2]) or self.gravity[2] == 0:
             raise ValueError(f'{self.declaration.name}: a wheel needs the gravity along z')
-        sign = sp.sign(self.gravity[2].xreplace(self._defaults()))
+        sign = sp.sign(self.gravity[2].xreplace(self.defaults()))
         frame = self.frames[body.frame]
         axle = getattr(frame, wheel.axle).to_matrix(self.ground)
         down = sp.Matrix([0, 0, sign])
@@ -165,14 +173,15 @@ class Kinematics:
         rows = [[sp.diff(material[i], v) for v in self.q_dot] for i in (0, 1)]
         return sign * contact[2], rows
 
-    def _defaults(self):
+    def defaults(self):
+        """The parameters' symbols at their default values."""
         return {self.symbols[p.symbol]: p.default for p in self.declaration.parameters}
 
     def _vanishes(self, expression, samples=5):
         """Whether a function of the coordinates and parameters is 0 (at random points)."""
         rng = random.Random(0)
         for _ in range(samples):
-            point = {**self._defaults(), **{c: rng.uniform(-1, 1) for c in self.q}}
+            point = {**self.defaults(), **{c: rng.uniform(-1, 1) for c in self.q}}
             if abs(complex(expression.xreplace(point).evalf())) > 1e-12:
                 return False
         return True
@@ -250,18 +259,16 @@ def linearise(declaration: BodiesDeclaration, steady: Steady) -> Linearisation:
         raise ValueError(f'{declaration.name}: {steady.name} moves coordinates the equations '
                          'depend on: not a steady motion')
 
-    momentum = sp.Matrix([sp.diff(kinetic, v) for v in q_dot])  # p(q, q')
-    along = momentum.jacobian(q) * w  # (∂p/∂q) w, in (q, q')
-    along_w = along.xreplace(on_w)
-    momentum_w = momentum.xreplace(on_w)  # M(q) w
-    kinetic_w = kinetic.xreplace(on_w)
-    force_w = sp.Matrix([sp.diff(kinetic_w, c) for c in q])
-    gradient_v = sp.Matrix([sp.diff(k.potential, c) for c in q])
-    mass = at(momentum.jacobian(q_dot))
-    steady_force = at(along_w - force_w + gradient_v)  # E₀
+    # T does not depend on the coordinates that w moves, so (∂p/∂q) w = 0 and
+    # E(q, w, 0) = −∂T(q, w)/∂q + ∂V/∂q
+    momentum_w = k.momentum(w)  # M(q) w
+    kinetic_w = (w.T * momentum_w)[0] / 2
+    mass = at(k.momentum(sp.eye(n)))
+    steady_force = sp.Matrix([sp.diff(k.potential - kinetic_w, c) for c in q])
     jac = at(momentum_w.jacobian(q))
-    e_rate = at(along.jacobian(q_dot)) + jac - jac.T  # ∂E/∂q'
-    e_position = at((along_w - force_w + gradient_v).jacobian(q))  # ∂E/∂q
+    e_rate = jac - jac.T  # ∂E/∂q'
+    e_position = at(steady_force.jacobian(q))  # ∂E/∂q
+    steady_force = at(steady_force)  # E₀
 
     # the steady constraint forces: C_dᵀ λ₀ = E₀ on the dependent rows, the rest checked
     multipliers = c_d.T.LUsolve(steady_force[dependent, :])
@@ -301,15 +308,18 @@ def linearise(declaration: BodiesDeclaration, steady: Steady) -> Linearisation:
 
     rows = [independent.index(index[c]) for c in steady.perturbed]
     columns = [free.index(index[c]) for c in steady.perturbed]
-    tidy = functools.partial(_tidy, speed=speed)
-    return Linearisation(steady, speed, mass_r[rows, rows].applyfunc(tidy),
-                         damping_r[rows, rows].applyfunc(tidy),
-                         stiffness_r[rows, columns].applyfunc(tidy),
-                         inputs_r[rows, :].applyfunc(tidy))
+    numbers = {**k.defaults(), speed: 1.7}  # the checks: at the defaults, a generic speed
+    _check_zero(steady_force[independent, :] - c_i.T * multipliers, numbers,
+                f'{declaration.name}: {steady.name} is not a steady motion without forces')
+    for matrix, inside in ((mass_r, rows), (damping_r, rows), (stiffness_r, columns)):
+        others = [j for j in range(matrix.shape[1]) if j not in inside]
+        _check_zero(matrix[rows, others], numbers, f'{declaration.name}: at {steady.name} '
+                    f'the perturbed coordinates {steady.perturbed} are coupled to the others')
+    return Linearisation(steady, speed, mass_r[rows, rows], damping_r[rows, rows],
+                         stiffness_r[rows, columns], inputs_r[rows, :])
 
 
-def _tidy(expression, speed):
-    """A polynomial in the speed with cancelled coefficients."""
-    expression = sp.expand(expression)
-    poly = sp.Poly(expression, speed)
-    return sp.Add(*(sp.factor_terms(sp.cancel(c)) * speed**m for (m,), c in poly.terms()))
+def _check_zero(matrix, numbers, reason, tolerance=1e-9):
+    values = [float(e.xreplace(numbers)) for e in matrix]
+    if any(abs(e) > tolerance for e in values):
+        raise ValueError(f'{reason}: {values}')

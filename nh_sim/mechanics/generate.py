@@ -618,11 +618,13 @@ def main(argv=None) -> int:
     parser.add_argument('--check', action='store_true',
                         help='compare instead of writing; exit 1 on any difference')
     arguments = parser.parse_args(argv)
-    from nh_sim.mechanics import vakonomic
-    from nh_sim.mechanics.systems import ALL, VAKONOMIC
+    from nh_sim.mechanics import generate_bodies, vakonomic
+    from nh_sim.mechanics.systems import ALL, BODIES, VAKONOMIC
     sources = [(OUTPUT / f'{d.name}.py', lambda d=d: generate(d)) for d in ALL]
     sources += [(OUTPUT / f'{d.name}{vakonomic.SUFFIX}.py',
                  lambda d=d, m=m: vakonomic.generate(d, m)) for d, m in VAKONOMIC]
+    sources += [(OUTPUT / f'{d.name}{generate_bodies.SUFFIX}.py',
+                 lambda d=d: generate_bodies.generate(d)) for d in BODIES]
     different = []
     for path, source in sources:
         text = source()

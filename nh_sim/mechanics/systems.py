@@ -388,8 +388,9 @@ def _bicycle_parameter(name, symbol, default, meaning, unit='m', low=-1e3, high=
     return Parameter(name, symbol, default, low, high, unit, meaning)
 
 
-def _inertia(name, symbol, default, meaning, low=1e-9):
-    return Parameter(name, symbol, default, low, 1e6, 'kg m^2', meaning)
+def _inertia(name, symbol, default, meaning):
+    return Parameter(name, symbol, default, -1e6, 1e6, 'kg m^2', meaning,
+                     ' (an inertia that is not one of a body is refused)')
 
 
 def _mass(name, symbol, default, meaning):
@@ -405,7 +406,7 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
     # the steer axis; the wheels' rotations θR, θF relative to the frames they turn in
     coordinates=('x', 'y', 'yaw', 'roll', 'pitch', 'steer', 'rear_wheel', 'front_wheel'),
     parameters=(
-        _bicycle_parameter('wheelbase', 'w', 1.02, 'w, wheelbase', low=1e-6),
+        _bicycle_parameter('wheelbase', 'w', 1.02, 'w, wheelbase'),
         _bicycle_parameter('trail', 'c', 0.08, 'c, trail: the steer axis meets the ground c '
                            'ahead of the front contact'),
         _bicycle_parameter('steer_axis_tilt', 'lam', math.pi / 10, 'λ, steer axis tilt from '
@@ -413,7 +414,7 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
                            high=0.5 * math.pi),
         _bicycle_parameter('gravity', 'g', 9.81, 'g, gravitational acceleration', 'm/s^2',
                            low=0.0),
-        _bicycle_parameter('rear_wheel_radius', 'rR', 0.3, 'rR, rear wheel radius', low=1e-6),
+        _bicycle_parameter('rear_wheel_radius', 'rR', 0.3, 'rR, rear wheel radius'),
         _mass('rear_wheel_mass', 'mR', 2.0, 'mR, rear wheel mass'),
         _inertia('rear_wheel_inertia_xx', 'IRxx', 0.0603, 'IRxx, rear wheel moment of inertia '
                  'about a diameter'),
@@ -429,7 +430,7 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
         _inertia('rear_frame_inertia_yy', 'IByy', 11.0, 'IByy, rear frame and rider inertia'),
         _inertia('rear_frame_inertia_zz', 'IBzz', 2.8, 'IBzz, rear frame and rider inertia'),
         _inertia('rear_frame_inertia_xz', 'IBxz', 2.4, 'IBxz, rear frame and rider product of '
-                 'inertia (the matrix entry)', low=-1e6),
+                 'inertia (the matrix entry)'),
         _bicycle_parameter('front_frame_com_x', 'xH', 0.9, 'xH, front frame (fork and '
                            'handlebar) mass centre, ahead of the rear contact'),
         _bicycle_parameter('front_frame_com_z', 'zH', -0.7, 'zH, front frame mass centre, '
@@ -440,9 +441,8 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
         _inertia('front_frame_inertia_yy', 'IHyy', 0.06, 'IHyy, front frame inertia'),
         _inertia('front_frame_inertia_zz', 'IHzz', 0.00708, 'IHzz, front frame inertia'),
         _inertia('front_frame_inertia_xz', 'IHxz', -0.00756, 'IHxz, front frame product of '
-                 'inertia (the matrix entry)', low=-1e6),
-        _bicycle_parameter('front_wheel_radius', 'rF', 0.35, 'rF, front wheel radius',
-                           low=1e-6),
+                 'inertia (the matrix entry)'),
+        _bicycle_parameter('front_wheel_radius', 'rF', 0.35, 'rF, front wheel radius'),
         _mass('front_wheel_mass', 'mF', 3.0, 'mF, front wheel mass'),
         _inertia('front_wheel_inertia_xx', 'IFxx', 0.1405, 'IFxx, front wheel moment of '
                  'inertia about a diameter'),
@@ -487,3 +487,6 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
     # upright straight running at the forward speed v = −θR' rR (§2 of the paper)
     steady=(Steady('upright', 'v', (('rear_wheel', '-v/rR'),), ('roll', 'steer')),),
 )
+
+# The declarations of bodies (their steady motions' linearisations are generated)
+BODIES = (WHIPPLE_BICYCLE,)

@@ -1,0 +1,160 @@
+"""The Whipple bicycle declared as four bodies, linearised: the benchmark of Meijaard,
+Papadopoulos, Ruina & Schwab (2007, Proc. R. Soc. A 463) to its printed digits.
+
+The printed matrices and speeds (test/bicycle_appendix_a.py) are the paper's; the same
+digits are in the DynamicistToolKit (moorepants/DynamicistToolKit, dtk/bicycle.py,
+``benchmark_matrices``), and sympy's own Whipple test (sympy/physics/mechanics/tests/
+test_kane3.py) checks its linearisation against the same bicycle. The closed forms of the
+paper's Appendix A, written out by hand in test/bicycle_appendix_a.py, are the oracle at
+other parameter sets. Differences are relative to the largest entry of each matrix (or 1
+for the speeds): the generated code and the closed forms sum the same terms in another
+order, so they agree to a few rounding units of the largest term.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import bicycle_appendix_a as paper
+from nh_sim.mechanics import generate, generate_bodies, systems
+from nh_sim.models.bicycle_linear import DEFAULTS, PARAMETERS, LinearBicycle, problem
+
+BY_SYMBOL = {p.symbol: p.name for p in PARAMETERS}
+
+
+def by_symbol(values):
+    """The Table 1 parameters by the paper's symbols, of values by run-time name."""
+    return {symbol: values[name] for symbol, name in BY_SYMBOL.items()}
+
+
+def worst(a, b):
+    """max |a − b| / max(1e-300, max |b|) over the entries of matrices a, b."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return float(np.max(np.abs(a - b)) / max(1e-300, np.max(np.abs(b))))
+
+
+def test_generated_module_matches_its_declaration():
+    """Derive the bicycle's linearisation again (about 10 s); any difference fails (run
+    python -m nh_sim.mechanics.generate)."""
+    path = generate.OUTPUT / f'whipple_bicycle{generate_bodies.SUFFIX}.py'
+    assert path.read_text() == generate_bodies.generate(systems.WHIPPLE_BICYCLE), path
+
+
+def test_the_declaration_holds_table_1():
+    assert by_symbol(DEFAULTS) == paper.BENCHMARK
+    assert len(PARAMETERS) == 26  # Table 1: 25 numbers of the bicycle and g
+
+
+def test_benchmark_matrices_equal_the_printed_ones_to_1e_12():
+    bicycle = LinearBicycle()
+    errors = {}
+    for name, matrix in zip(('M', 'C1', 'K0', 'K2'),
+                            (bicycle.M, bicycle.C1, bicycle.K0, bicycle.K2)):
+        printed = np.array(paper.PRINTED[name])
+        zero = printed == 0
+        assert np.all(matrix[zero] == 0), name  # the paper's zeros are exact
+        errors[name] = float(np.max(np.abs(matrix[~zero] - printed[~zero]) / abs(printed[~zero])))
+    print('max relative error against the printed digits:', errors)
+    assert max(errors.values()) <= 1e-12, errors
+    assert np.array_equal(bicycle.F, np.eye(2))  # f = (Tφ, Tδ)
+
+
+def random_bicycle(rng):
+    """An admissible parameter set around the benchmark: lengths and masses scaled by up
+    to ×2 either way, the trail of either sign, the tilt within ±1.2 rad; each frame's
+    inertia of random principal moments (the triangle inequality kept) turned about y,
+    each wheel's axial moment between ½ and 2 times its diametral one; drawn again where
+    the wheels would overlap."""
+    def scaled(name):
+        return DEFAULTS[name] * math.exp(rng.uniform(-0.7, 0.7))
+
+    values = {name: scaled(name) for name in DEFAULTS}
+    values['trail'] *= rng.choice((-1, 1))
+    values['steer_axis_tilt'] = rng.uniform(-1.2, 1.2)
+    for body in ('rear_frame', 'front_frame'):
+        first, third = scaled(f'{body}_inertia_xx'), scaled(f'{body}_inertia_zz')
+        values[f'{body}_inertia_yy'] = rng.uniform(abs(first - third), first + third)
+        turn = rng.uniform(-math.pi, math.pi)
+        c, s = math.cos(turn), math.sin(turn)
+        values[f'{body}_inertia_xx'] = first * c * c + third * s * s
+        values[f'{body}_inertia_zz'] = first * s * s + third * c * c
+        values[f'{body}_inertia_xz'] = (first - third) * s * c
+    for wheel in ('rear_wheel', 'front_wheel'):
+        values[f'{wheel}_inertia_yy'] = values[f'{wheel}_inertia_xx'] * rng.uniform(0.5, 2)
+    return values if problem(values) is None else random_bicycle(rng)
+
+
+def test_generated_matrices_equal_appendix_a_at_random_parameter_sets():
+    rng = np.random.default_rng(31)
+    largest = 0.0
+    for _ in range(200):
+        values = random_bicycle(rng)
+        bicycle = LinearBicycle(**values)
+        for ours, theirs in zip((bicycle.M, bicycle.C1, bicycle.K0, bicycle.K2),
+                                paper.matrices(by_symbol(values))):
+            largest = max(largest, worst(ours, theirs))
+    print(f'generated against Appendix A: worst relative difference {largest:.2e}')
+    assert largest <= 1e-10
+
+
+def printed_eigenvalues(v):
+    m, c1, k0, k2 = (np.array(paper.PRINTED[n]) for n in ('M', 'C1', 'K0', 'K2'))
+    a = np.block([[np.zeros((2, 2)), np.eye(2)],
+                  [-np.linalg.solve(m, paper.BENCHMARK['g'] * k0 + v * v * k2),
+                   -np.linalg.solve(m, v * c1)]])
+    return np.linalg.eigvals(a)
+
+
+@pytest.mark.parametrize('v', range(11))
+def test_eigenvalues_agree_with_those_of_the_printed_matrices(v):
+    ours, theirs = LinearBicycle().eigenvalues(v), printed_eigenvalues(v)
+    for value in theirs:  # each printed eigenvalue has one of ours beside it
+        nearest = ours[np.argmin(abs(ours - value))]
+        assert abs(nearest - value) <= 1e-10 * max(1.0, abs(value)), (v, nearest, value)
+    assert sorted(np.round(ours, 6), key=lambda z: (z.real, z.imag)) == \
+        sorted(np.round(theirs, 6), key=lambda z: (z.real, z.imag))
+
+
+def test_eigenvalues_at_5_m_s_are_those_the_paper_prints():
+    """Meijaard et al. (2007), §5: at v = 5 m/s, the weave pair −0.775341882195 ±
+    4.464867713788 i, the capsize mode −0.322866429004 and the castering −14.078389692798."""
+    values = sorted(LinearBicycle().eigenvalues(5.0), key=lambda z: (z.real, z.imag))
+    expected = [-14.078389692798, -0.775341882195 - 4.464867713788j,
+                -0.775341882195 + 4.464867713788j, -0.322866429004]
+    assert np.allclose(values, expected, rtol=0, atol=1e-11)
+
+
+def test_weave_and_capsize_speeds_are_the_papers():
+    weave, capsize = LinearBicycle().self_stable()
+    print(f'weave {weave!r} m/s (printed {paper.WEAVE_SPEED}), capsize {capsize!r} m/s '
+          f'(printed {paper.CAPSIZE_SPEED})')
+    assert abs(weave - paper.WEAVE_SPEED) <= 1e-9
+    assert abs(capsize - paper.CAPSIZE_SPEED) <= 1e-9
+    bicycle = LinearBicycle()
+    inside = [max(bicycle.eigenvalues(v).real) for v in np.linspace(weave + 1e-6, capsize - 1e-6, 50)]
+    assert max(inside) < 0  # self-stable between them
+    assert max(bicycle.eigenvalues(weave - 1e-3).real) > 0
+    assert max(bicycle.eigenvalues(capsize + 1e-3).real) > 0
+
+
+@pytest.mark.parametrize('changes, words', [
+    (dict(rear_frame_mass=-85.0), 'rear frame mass mB = -85.0 kg is not positive'),
+    (dict(front_wheel_mass=0.0), 'front wheel mass mF = 0.0 kg is not positive'),
+    (dict(rear_frame_inertia_xz=6.0), 'rear frame inertia .* not positive definite'),
+    (dict(front_frame_inertia_yy=1.0), 'front frame inertia .* triangle inequality'),
+    (dict(rear_wheel_inertia_yy=0.13), 'rear wheel inertia .* triangle inequality'),
+    (dict(wheelbase=0.6), 'front wheel cannot touch the ground'),
+    (dict(front_wheel_radius=-0.35), 'wheel radii'),
+    (dict(steer_axis_tilt=math.pi / 2), 'steer axis tilt'),
+    (dict(front_frame_com_z=0.1), 'front frame mass centre is not above the ground'),
+    (dict(trail=math.nan), 'trail .* finite number'),
+])
+def test_a_parameter_set_that_is_not_a_bicycle_is_refused_with_its_reason(changes, words):
+    with pytest.raises(ValueError, match=words):
+        LinearBicycle(**changes)
+    assert problem({**DEFAULTS, **changes}) is not None
+
+
+def test_a_thin_disk_on_the_triangle_bound_is_a_bicycle():
+    LinearBicycle(rear_wheel_inertia_yy=2 * DEFAULTS['rear_wheel_inertia_xx'])
