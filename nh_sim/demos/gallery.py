@@ -37,6 +37,11 @@ doc/figures/heisenberg_planner.png     the planner (plant: heisenberg) drives th
 doc/figures/rolling_ball.png           the homogeneous ball on plates turning at 0.5, 1, 2 rad/s (its
                                        centre circles at alpha = k² Ω̃/(a² + k²)); the Chaplygin
                                        ball's integrals over 60 s (RK4, dt 1 ms)
+doc/figures/bicycle_eigenvalues.png    the benchmark bicycle (Meijaard et al. 2007, Fig. 3): the
+                                       real and imaginary parts of the eigenvalues of its
+                                       linearisation, generated from the four-body declaration,
+                                       against the speed; self-stable between the weave and
+                                       capsize speeds
 """
 
 from __future__ import annotations
@@ -54,6 +59,7 @@ from nh_sim.control.tracking import PLANTS, drive_to_goal
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            KnifeEdge, RollerRacer, SatelliteRotor, TodaLattice, UnicycleRotor,
                            VakonomicKnifeEdge)
+from nh_sim.models.bicycle_linear import LinearBicycle
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.nodes.stabiliser_node import SPECS as STABILISER_SPECS, make_law
@@ -408,10 +414,30 @@ def ball_figure(plt, out: Path) -> None:
     saved(plt, figure, out / 'rolling_ball.png')
 
 
+def bicycle_figure(plt, out: Path) -> None:
+    bicycle = LinearBicycle()
+    weave, capsize = bicycle.self_stable()
+    speeds = np.linspace(0.0, 10.0, 501)
+    values = np.array([np.sort_complex(bicycle.eigenvalues(v)) for v in speeds])
+    figure, axes = plt.subplots(figsize=(7, 5))
+    axes.plot(speeds, values.real, 'k.', markersize=2)
+    oscillating = np.where(values.imag != 0, np.abs(values.imag), np.nan)
+    axes.plot(speeds, oscillating, '.', color='tab:blue', markersize=2)
+    axes.plot([], [], 'k.', label='real part')
+    axes.plot([], [], '.', color='tab:blue', label='|imaginary part|')
+    axes.axvspan(weave, capsize, color='tab:green', alpha=0.15,
+                 label=f'self-stable: {weave:.3f} < v < {capsize:.3f} m/s')
+    axes.axhline(0.0, color='0.5', linewidth=0.8)
+    axes.set_ylim(-10, 10)
+    labelled(axes, 'forward speed v (m/s)', 'eigenvalue (1/s)',
+             'Benchmark bicycle: roll and steer eigenvalues', legend=True)
+    saved(plt, figure, out / 'bicycle_eigenvalues.png')
+
+
 FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure, cart_pendulum_figure,
            satellite_figure, unicycle_rotor_figure, falling_disk_figure, knife_edge_figure,
            toda_figure, manakov_figure, effort_planner_figure, gait_planner_figure,
-           rattleback_figure, heisenberg_figure, ball_figure]
+           rattleback_figure, heisenberg_figure, ball_figure, bicycle_figure]
 
 
 def main(argv=None) -> int:
