@@ -8,17 +8,23 @@ test_kane3.py) checks its linearisation against the same bicycle. The closed for
 paper's Appendix A, written out by hand in test/bicycle_appendix_a.py, are the oracle at
 other parameter sets. Differences are relative to the largest entry of each matrix (or 1
 for the speeds): the generated code and the closed forms sum the same terms in another
-order, so they agree to a few rounding units of the largest term.
+order, so they agree to a few rounding units of the largest term. The front contact, the
+bicycle's holonomic constraint, lies on the ground upright whatever the parameters (the
+geometry of the paper's §2), and off upright the pitch that Newton's iteration finds on
+the generated constraint is the root of a height computed apart from the declaration.
 """
 
 import math
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq, minimize_scalar
+from scipy.spatial.transform import Rotation
 
 import bicycle_appendix_a as paper
 from nh_sim.mechanics import generate, generate_bodies, systems
 from nh_sim.models.bicycle_linear import DEFAULTS, PARAMETERS, LinearBicycle, problem
+from nh_sim.models.bicycle_pitch import PitchSolver
 
 BY_SYMBOL = {p.symbol: p.name for p in PARAMETERS}
 
@@ -158,3 +164,54 @@ def test_a_parameter_set_that_is_not_a_bicycle_is_refused_with_its_reason(change
 
 def test_a_thin_disk_on_the_triangle_bound_is_a_bicycle():
     LinearBicycle(rear_wheel_inertia_yy=2 * DEFAULTS['rear_wheel_inertia_xx'])
+
+
+def test_the_bicycles_front_contact_is_on_the_ground_upright_at_any_parameters():
+    assert systems.WHIPPLE_BICYCLE.dependent == ('pitch',)
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        solver = PitchSolver(**random_bicycle(rng))
+        assert abs(solver.residual(0.0, 0.0, 0.0)[0]) < 1e-15
+        # and it leaves the ground when the frame pitches with the front wheel on it
+        assert abs(solver.residual(0.0, 0.0, 0.1)[0]) > 1e-6
+
+
+def front_contact_height(values, roll, steer, pitch):
+    """An oracle apart from the declaration's formulas: the frames turned by scipy's
+    rotations, the rim of the front wheel sampled and its lowest point found by a bounded
+    search over the rim angle (z down, as the paper's axes)."""
+    lam = values['steer_axis_tilt']
+    leaned = Rotation.from_euler('ZX', [0.0, roll])
+    rear = leaned * Rotation.from_euler('Y', pitch)
+    front = rear * Rotation.from_rotvec(steer * np.array([np.sin(lam), 0.0, np.cos(lam)]))
+    w, c, r_rear, r_front = (values[n] for n in ('wheelbase', 'trail', 'rear_wheel_radius',
+                                                 'front_wheel_radius'))
+    steer_point = leaned.apply([0, 0, -r_rear]) + rear.apply([w + c, 0, r_rear])
+    centre = steer_point + front.apply([-c, 0, -r_front])
+
+    def minus_depth(angle):  # a rim point, in the wheel plane (the front frame's x-z)
+        return -(centre + front.apply(r_front * np.array([np.cos(angle), 0, np.sin(angle)])))[2]
+    angles = np.linspace(0, 2 * np.pi, 73)
+    rim = front.apply(r_front * np.column_stack([np.cos(angles), 0 * angles, np.sin(angles)]))
+    best = angles[np.argmax(rim[:, 2])]
+    found = minimize_scalar(minus_depth, bounds=(best - 0.1, best + 0.1), method='bounded',
+                            options={'xatol': 1e-12})
+    return -found.fun
+
+
+def test_the_pitch_solved_by_newton_puts_the_front_wheel_on_the_ground():
+    """Newton on the generated constraint against a root of the oracle's height."""
+    rng = np.random.default_rng(3)
+    assert PitchSolver().pitch(0.0, 0.0, guess=0.2) == pytest.approx(0.0, abs=1e-15)
+    worst = 0.0
+    for values in (DEFAULTS, random_bicycle(rng), random_bicycle(rng)):
+        solver = PitchSolver(**values)
+        for _ in range(3):
+            roll, steer = rng.uniform(-0.8, 0.8), rng.uniform(-1.0, 1.0)
+            pitch = solver.pitch(roll, steer)
+            assert abs(solver.residual(roll, steer, pitch)[0]) < 1e-15  # kept exactly
+            oracle = brentq(lambda p: front_contact_height(values, roll, steer, p), -1.0, 1.0,
+                            xtol=1e-14)
+            worst = max(worst, abs(pitch - oracle))
+    print(f'pitch: Newton against the oracle, worst difference {worst:.1e} rad')
+    assert worst < 1e-9

@@ -3,9 +3,7 @@ constraints derived from bodies and wheels are the text's.
 
 Oracle: the falling rolling disk of Bloch §1.5 declared as one body and one wheel gives
 the Lagrangian and the rolling constraints that nh_sim.mechanics.systems.FALLING_DISK
-writes out by hand from the text; the bicycle's front contact lies on the ground in the
-upright reference configuration, at the wheelbase ahead of the rear contact, whatever the
-parameters (the geometry of Meijaard et al. 2007, §2).
+writes out by hand from the text.
 """
 
 import dataclasses
@@ -18,7 +16,7 @@ from nh_sim.mechanics import systems
 from nh_sim.mechanics.bodies import (GROUND, ORIGIN, BodiesDeclaration, Body, Frame, Point,
                                      Steady, Wheel)
 from nh_sim.mechanics.derive import parser
-from nh_sim.mechanics.derive_bodies import Kinematics, kinematics, linearise
+from nh_sim.mechanics.derive_bodies import Kinematics, linearise
 
 TEXT = systems.FALLING_DISK
 
@@ -95,17 +93,3 @@ def test_a_steady_motion_that_needs_forces_is_refused():
         'tilted', 'v', (('psi', 'v/R'),), ('theta', 'phi'), coordinates=(('theta', '0.3'),)),))
     with pytest.raises(ValueError, match='not a steady motion'):
         linearise(leaning, leaning.steady[0])
-
-
-def test_the_bicycles_front_contact_is_on_the_ground_upright_at_any_parameters():
-    bicycle = kinematics(systems.WHIPPLE_BICYCLE)
-    [(dependent, height)] = bicycle.holonomic
-    assert dependent == 'pitch'
-    upright = {c: 0 for c in bicycle.q}
-    rng = random.Random(1)
-    for _ in range(20):
-        values = {s: rng.uniform(0.1, 1.5) for s in bicycle.parameters}
-        assert abs(float(height.xreplace(upright).xreplace(values))) < 1e-12
-        # and it leaves the ground when the frame pitches with the front wheel on it
-        assert abs(float(height.xreplace({**upright, bicycle.symbols['pitch']: 0.1})
-                         .xreplace(values))) > 1e-6

@@ -1,7 +1,9 @@
-"""The generated module of a :class:`~nh_sim.mechanics.bodies.BodiesDeclaration`'s steady
-motions: for each, a function of the parameters that returns (M, C1, K0, K2, F) of its
+"""The generated module of a :class:`~nh_sim.mechanics.bodies.BodiesDeclaration`: for each
+steady motion, a function of the parameters that returns (M, C1, K0, K2, F) of its
 linearisation M z'' + v C1 z' + (g K0 + v² K2) z = F u (:func:`derive_bodies.linearise`),
-g the gravity's magnitude (a parameter), the common subexpressions written once.
+g the gravity's magnitude (a parameter), the common subexpressions written once; and the
+closure ``holonomic`` of the holonomic constraints (their residuals and Jacobian in the
+dependent coordinates, for a Newton solve at run time).
 
 Written by ``python -m nh_sim.mechanics.generate`` to
 ``nh_sim/models/generated/<name>_linear.py``.
@@ -9,11 +11,13 @@ Written by ``python -m nh_sim.mechanics.generate`` to
 
 from __future__ import annotations
 
+import types
+
 import sympy as sp
 
 from nh_sim.mechanics.bodies import BodiesDeclaration
 from nh_sim.mechanics.derive_bodies import kinematics, linearise
-from nh_sim.mechanics.generate import INDENT, MATH, Block, FloatPrinter, _tuple
+from nh_sim.mechanics.generate import INDENT, MATH, Block, FloatPrinter, Module, _tuple
 
 SUFFIX = '_linear'
 
@@ -23,7 +27,8 @@ def _matrix(printed, shape):
     return _tuple([_tuple(printed[r * cols:(r + 1) * cols]) for r in range(rows)])
 
 
-def _steady_function(declaration: BodiesDeclaration, steady) -> str:
+def _steady_function(module: Module, steady) -> str:
+    declaration = module.declaration
     k = kinematics(declaration)
     gravity = k.gravity[2]
     if not isinstance(gravity, sp.Symbol):
@@ -32,14 +37,11 @@ def _steady_function(declaration: BodiesDeclaration, steady) -> str:
     matrices = (*linear.split(gravity), linear.inputs)
     block = Block([e for m in matrices for e in m], {})
     printer = FloatPrinter()
-    used = {str(s) for s in block.used(k.parameters)}
-    names = ', '.join(p.name for p in declaration.parameters)
     doc = (f'(M, C1, K0, K2, F) at {steady.name!r}: M z\'\' + {steady.speed} C1 z\' + '
            f'({gravity} K0 + {steady.speed}² K2) z = F u, z = {tuple(steady.perturbed)}, '
            f'u = {declaration.input_names}.')
-    lines = [f'def {steady.name}({names}):', f'{INDENT}"""{doc}"""']
-    lines += [f'{INDENT}{p.symbol} = {p.name}' for p in declaration.parameters
-              if p.symbol != p.name and p.symbol in used]
+    lines = [f'def {steady.name}({module._signature()}):', f'{INDENT}"""{doc}"""']
+    lines += [INDENT + line for line in module._bind_parameters(block)]
     lines += [INDENT + line for line in block.lines(printer, 0)]
     printed = [printer.doprint(e) for e in block.outputs]
     out, start = [], 0
@@ -50,14 +52,35 @@ def _steady_function(declaration: BodiesDeclaration, steady) -> str:
     return '\n'.join(lines)
 
 
+def _holonomic(module: Module) -> None:
+    """The closure holonomic(q) -> (f(q), ∂f/∂q_d): the constraints' residuals and their
+    Jacobian in the dependent coordinates q_d, row by row (Newton's iteration matrix)."""
+    k = kinematics(module.declaration)
+    residuals = [f for _, f in k.holonomic]
+    dependent = [k.symbols[name] for name, _ in k.holonomic]
+    jacobian = sp.Matrix(residuals).jacobian(dependent)
+    count = len(residuals)
+
+    def returns(printed):
+        return f'{_tuple(printed[:count])}, {_matrix(printed[count:], jacobian.shape)}'
+
+    module.closure('holonomic', f'(f(q), ∂f/∂{tuple(module.declaration.dependent)}) of the '
+                   'holonomic constraints f(q) = 0 at the coordinates q.',
+                   [('coordinates', k.q)], [*residuals, *jacobian], returns)
+
+
 def generate(declaration: BodiesDeclaration) -> str:
     """The module's source."""
-    header = (f'"""{declaration.title}: linearised.\n\n'
+    k = kinematics(declaration)
+    module = Module(declaration, types.SimpleNamespace(parameters=k.parameters))
+    module.chunks += [_steady_function(module, steady) for steady in declaration.steady]
+    if k.holonomic:
+        _holonomic(module)
+    header = (f'"""{declaration.title}: linearised, and its holonomic constraints.\n\n'
               f'Generated from the declaration {declaration.name!r} in nh_sim.mechanics.systems\n'
               'by `python -m nh_sim.mechanics.generate`. Do not edit: '
               'test/test_bicycle_linear.py\nregenerates it and fails on any difference.\n\n'
-              f'Each function takes the parameters {tuple(p.name for p in declaration.parameters)}.\n'
+              f'Each function takes the parameters {tuple(module.parameter_names)}.\n'
               '"""\n\n# flake8: noqa\n'
               f'from math import {", ".join(MATH)}  # noqa: F401\n')
-    return header + '\n\n' + '\n\n\n'.join(
-        _steady_function(declaration, steady) for steady in declaration.steady) + '\n'
+    return header + '\n\n' + '\n\n\n'.join(module.chunks) + '\n'
