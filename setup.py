@@ -12,6 +12,7 @@ record = ['mcap', 'mcap-ros2-support']  # MCAP files with the ROS 2 profile (rec
 declared = ['sympy']  # declared_sim derives a system file's equations at run time
 # the Sphinx site in doc/ (./dev docs; built by the test suite too, so part of `test`)
 docs = ['sphinx', 'myst-parser', *declared]
+peers = ['bicycleparameters']  # the Whipple bicycle's own linear model, a test oracle
 
 setup(
     name=package_name,
@@ -32,7 +33,7 @@ setup(
         'docs': docs,
         # pytest-xdist: two workers (pytest.ini); pytest-randomly: random order, seed printed
         'test': ['hypothesis', 'pytest', 'pytest-xdist', 'pytest-randomly', *declared,
-                 'colcon-common-extensions', *record, *docs],
+                 'colcon-common-extensions', *record, *docs, *peers],
         'plot': ['matplotlib'],
     },
     zip_safe=True,

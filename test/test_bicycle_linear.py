@@ -215,3 +215,43 @@ def test_the_pitch_solved_by_newton_puts_the_front_wheel_on_the_ground():
             worst = max(worst, abs(pitch - oracle))
     print(f'pitch: Newton against the oracle, worst difference {worst:.1e} rad')
     assert worst < 1e-9
+
+
+def shipped_bicycle(name, directory):
+    """(bicycleparameters' Bicycle, its Table 1 parameters by run-time name) of a bicycle
+    the package ships, its files copied to ``directory`` (the package may write there)."""
+    import shutil
+    from pathlib import Path
+
+    import bicycleparameters
+    from bicycleparameters.io import remove_uncertainties
+    shipped = Path(bicycleparameters.__file__).parent / 'app-data' / 'bicycles' / name
+    shutil.copytree(shipped, directory / 'bicycles' / name)
+    theirs = bicycleparameters.Bicycle(name, pathToData=str(directory))
+    table = remove_uncertainties(theirs.parameters['Benchmark'])
+    return theirs, {name: float(table[symbol]) for symbol, name in BY_SYMBOL.items()}
+
+
+def test_a_bicycle_that_bicycleparameters_ships_agrees_with_its_own_linear_model(tmp_path):
+    """The Batavus Crescendo (bicycle alone) of the bicycleparameters package (Moore 2012):
+    its canonical matrices (the paper's closed forms in the package's own code) and its
+    eigenvalues from 0.5 to 10 m/s, against the generated matrices at its parameters."""
+    theirs, values = shipped_bicycle('Crescendo', tmp_path)
+    ours = LinearBicycle(**values)
+    differences = [worst(a, b) for a, b in zip((ours.M, ours.C1, ours.K0, ours.K2),
+                                               theirs.canonical(nominal=True))]
+    print('Crescendo against bicycleparameters: worst relative differences', differences)
+    assert max(differences) <= 1e-10
+    speeds = np.linspace(0.5, 10.0, 20)
+    eigenvalues, _ = theirs.eig(speeds)
+    for v, row in zip(speeds, eigenvalues):
+        mine = ours.eigenvalues(v)
+        assert max(min(abs(mine - z)) for z in row) <= 1e-10 * max(1.0, max(abs(row))), v
+
+
+def test_a_shipped_bicycle_whose_measured_inertia_no_body_has_is_refused(tmp_path):
+    """The Browser's measured rear frame: principal moments 0.481, 0.806, 1.316 kg m²,
+    the two smallest summing to 2.3 % less than the largest."""
+    _, values = shipped_bicycle('Browser', tmp_path)
+    with pytest.raises(ValueError, match='rear frame inertia .* triangle inequality'):
+        LinearBicycle(**values)
