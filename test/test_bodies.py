@@ -3,12 +3,14 @@ constraints derived from bodies and wheels are the text's.
 
 Oracle: the falling rolling disk of Bloch §1.5 declared as one body and one wheel gives
 the Lagrangian and the rolling constraints that nh_sim.mechanics.systems.FALLING_DISK
-writes out by hand from the text.
+writes out by hand from the text, and its linearisation about upright rolling the
+critical spin of the text.
 """
 
 import dataclasses
 import random
 
+import numpy as np
 import pytest
 import sympy as sp
 
@@ -17,6 +19,7 @@ from nh_sim.mechanics.bodies import (GROUND, ORIGIN, BodiesDeclaration, Body, Fr
                                      Steady, Wheel)
 from nh_sim.mechanics.derive import parser
 from nh_sim.mechanics.derive_bodies import Kinematics, linearise
+from nh_sim.models import FallingDisk
 
 TEXT = systems.FALLING_DISK
 
@@ -93,3 +96,28 @@ def test_a_steady_motion_that_needs_forces_is_refused():
         'tilted', 'v', (('psi', 'v/R'),), ('theta', 'phi'), coordinates=(('theta', '0.3'),)),))
     with pytest.raises(ValueError, match='not a steady motion'):
         linearise(leaning, leaning.steady[0])
+
+
+def test_the_disk_rolling_upright_is_stable_above_the_critical_spin():
+    """The linearisation about a steady motion, on a second system: the disk rolling
+    upright at spin Ω (ψ' = Ω) is stable iff Ω² > J m g R / (I (I + m R²)) (Bloch §1.5; a
+    uniform disk: v² > g R / 3), marginally (its tilt and heading oscillate)."""
+    rolling = dataclasses.replace(DISK, steady=(Steady(
+        'upright', 'Omega', (('psi', 'Omega'),), ('theta', 'phi')),))
+    linear = linearise(rolling, rolling.steady[0])
+    k = Kinematics(rolling)
+    rng = random.Random(2)
+    for _ in range(5):
+        disk = FallingDisk(mass=rng.uniform(0.5, 2), radius=rng.uniform(0.1, 1),
+                           inertia_axle=rng.uniform(0.01, 0.5),
+                           inertia_diameter=rng.uniform(0.01, 0.5), gravity=9.81)
+        values = {k.symbols[p.symbol]: getattr(disk, p.name) for p in TEXT.parameters}
+        largest = {}
+        for factor in (0.98, 1.02):
+            at = {**values, linear.speed: factor * disk.critical_spin}
+            m, c, s = (np.array(x.xreplace(at), dtype=float) for x in
+                       (linear.mass, linear.damping, linear.stiffness))
+            a = np.block([[np.zeros((2, 2)), np.eye(2)],
+                          [-np.linalg.solve(m, s), -np.linalg.solve(m, c)]])
+            largest[factor] = max(np.linalg.eigvals(a).real)
+        assert largest[0.98] > 1e-3 and abs(largest[1.02]) < 1e-9, largest
