@@ -388,14 +388,32 @@ def _bicycle_parameter(name, symbol, default, meaning, unit='m', low=-1e3, high=
     return Parameter(name, symbol, default, low, high, unit, meaning)
 
 
-def _inertia(name, symbol, default, meaning):
-    return Parameter(name, symbol, default, -1e6, 1e6, 'kg m^2', meaning,
-                     ' (an inertia that is not one of a body is refused)')
+def _wheel(which, letter, radius, mass, inertia):
+    """A wheel's radius r, mass m and moments (about a diameter, about its axle)."""
+    return (
+        _bicycle_parameter(f'{which}_wheel_radius', f'r{letter}', radius,
+                           f'{which} wheel radius'),
+        Parameter(f'{which}_wheel_mass', f'm{letter}', mass, -1e6, 1e6, 'kg',
+                  f'{which} wheel mass', ' (a mass that is not positive is refused)'),
+        *(Parameter(f'{which}_wheel_inertia_{axes}', f'I{letter}{axes}', value, -1e6, 1e6,
+                    'kg m^2', f'{which} wheel moment of inertia about {what}')
+          for axes, value, what in zip(('xx', 'yy'), inertia, ('a diameter', 'its axle'))))
 
 
-def _mass(name, symbol, default, meaning):
-    return Parameter(name, symbol, default, -1e6, 1e6, 'kg', meaning,
-                     ' (a mass that is not positive is refused)')
+def _frame(which, letter, what, com, mass, inertia):
+    """A frame's mass centre (x, z), mass and inertia (xx, yy, zz, xz) about its mass
+    centre, the products as the inertia matrix's entries."""
+    return (
+        *(_bicycle_parameter(f'{which}_frame_com_{axis}', f'{axis}{letter}', value,
+                             f'{what} mass centre, {where}')
+          for axis, value, where in zip('xz', com, ('ahead of the rear contact',
+                                                     'below the ground (negative: above)'))),
+        Parameter(f'{which}_frame_mass', f'm{letter}', mass, -1e6, 1e6, 'kg',
+                  f'{what} mass', ' (a mass that is not positive is refused)'),
+        *(Parameter(f'{which}_frame_inertia_{axes}', f'I{letter}{axes}', value, -1e6, 1e6,
+                    'kg m^2', f'{what} inertia about its mass centre',
+                    ' (an inertia that is not one of a body is refused)')
+          for axes, value in zip(('xx', 'yy', 'zz', 'xz'), inertia)))
 
 
 WHIPPLE_BICYCLE = BodiesDeclaration(
@@ -406,48 +424,19 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
     # the steer axis; the wheels' rotations θR, θF relative to the frames they turn in
     coordinates=('x', 'y', 'yaw', 'roll', 'pitch', 'steer', 'rear_wheel', 'front_wheel'),
     parameters=(
-        _bicycle_parameter('wheelbase', 'w', 1.02, 'w, wheelbase'),
-        _bicycle_parameter('trail', 'c', 0.08, 'c, trail: the steer axis meets the ground c '
+        _bicycle_parameter('wheelbase', 'w', 1.02, 'wheelbase'),
+        _bicycle_parameter('trail', 'c', 0.08, 'trail: the steer axis meets the ground c '
                            'ahead of the front contact'),
         _bicycle_parameter('steer_axis_tilt', 'lam', math.pi / 10, 'λ, steer axis tilt from '
                            'the vertical, its top backwards', unit='rad', low=-0.5 * math.pi,
                            high=0.5 * math.pi),
-        _bicycle_parameter('gravity', 'g', 9.81, 'g, gravitational acceleration', 'm/s^2',
+        _bicycle_parameter('gravity', 'g', 9.81, 'gravitational acceleration', 'm/s^2',
                            low=0.0),
-        _bicycle_parameter('rear_wheel_radius', 'rR', 0.3, 'rR, rear wheel radius'),
-        _mass('rear_wheel_mass', 'mR', 2.0, 'mR, rear wheel mass'),
-        _inertia('rear_wheel_inertia_xx', 'IRxx', 0.0603, 'IRxx, rear wheel moment of inertia '
-                 'about a diameter'),
-        _inertia('rear_wheel_inertia_yy', 'IRyy', 0.12, 'IRyy, rear wheel moment of inertia '
-                 'about its axle'),
-        _bicycle_parameter('rear_frame_com_x', 'xB', 0.3, 'xB, rear frame and rider mass '
-                           'centre, ahead of the rear contact'),
-        _bicycle_parameter('rear_frame_com_z', 'zB', -0.9, 'zB, rear frame and rider mass '
-                           'centre, below the ground (negative: above)'),
-        _mass('rear_frame_mass', 'mB', 85.0, 'mB, rear frame and rider mass'),
-        _inertia('rear_frame_inertia_xx', 'IBxx', 9.2, 'IBxx, rear frame and rider inertia '
-                 'about its mass centre'),
-        _inertia('rear_frame_inertia_yy', 'IByy', 11.0, 'IByy, rear frame and rider inertia'),
-        _inertia('rear_frame_inertia_zz', 'IBzz', 2.8, 'IBzz, rear frame and rider inertia'),
-        _inertia('rear_frame_inertia_xz', 'IBxz', 2.4, 'IBxz, rear frame and rider product of '
-                 'inertia (the matrix entry)'),
-        _bicycle_parameter('front_frame_com_x', 'xH', 0.9, 'xH, front frame (fork and '
-                           'handlebar) mass centre, ahead of the rear contact'),
-        _bicycle_parameter('front_frame_com_z', 'zH', -0.7, 'zH, front frame mass centre, '
-                           'below the ground (negative: above)'),
-        _mass('front_frame_mass', 'mH', 4.0, 'mH, front frame (fork and handlebar) mass'),
-        _inertia('front_frame_inertia_xx', 'IHxx', 0.05892, 'IHxx, front frame inertia about '
-                 'its mass centre'),
-        _inertia('front_frame_inertia_yy', 'IHyy', 0.06, 'IHyy, front frame inertia'),
-        _inertia('front_frame_inertia_zz', 'IHzz', 0.00708, 'IHzz, front frame inertia'),
-        _inertia('front_frame_inertia_xz', 'IHxz', -0.00756, 'IHxz, front frame product of '
-                 'inertia (the matrix entry)'),
-        _bicycle_parameter('front_wheel_radius', 'rF', 0.35, 'rF, front wheel radius'),
-        _mass('front_wheel_mass', 'mF', 3.0, 'mF, front wheel mass'),
-        _inertia('front_wheel_inertia_xx', 'IFxx', 0.1405, 'IFxx, front wheel moment of '
-                 'inertia about a diameter'),
-        _inertia('front_wheel_inertia_yy', 'IFyy', 0.28, 'IFyy, front wheel moment of inertia '
-                 'about its axle'),
+        *_wheel('rear', 'R', 0.3, 2.0, (0.0603, 0.12)),
+        *_frame('rear', 'B', 'rear frame and rider', (0.3, -0.9), 85.0, (9.2, 11.0, 2.8, 2.4)),
+        *_frame('front', 'H', 'front frame (fork and handlebar)', (0.9, -0.7), 4.0,
+                (0.05892, 0.06, 0.00708, -0.00756)),
+        *_wheel('front', 'F', 0.35, 3.0, (0.1405, 0.28)),
     ),
     frames=(
         Frame('leaned', GROUND, (('z', 'yaw'), ('x', 'roll'))),
