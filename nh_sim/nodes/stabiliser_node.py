@@ -45,6 +45,7 @@ from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import energy_shaping as shaping
 from nh_sim.control.closed_loop import held_feedback
+from nh_sim.control.delay_margin import law_delay_margin
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
@@ -81,12 +82,20 @@ SPECS = [
          '0: effort_cmd only', 0.0, 10.0),
     Spec('measurement_timeout', 0.5, 'satellite: odom and joint_states further apart than '
          'this (s, stamp time) are not paired; the answer is zero', 0.001, 60.0),
-    Spec('kappa', 20.0, 'cart-pendulum kinetic shaping gain (> M/m)', 0.0, 1e6),
+    Spec('kappa', 20.0, 'cart-pendulum kinetic shaping gain (> M/m); used while kappa_margin '
+         'is 0', 0.0, 1e6),
+    Spec('kappa_margin', 0.0, 'cart-pendulum: kappa as this multiple of its bound M/m, '
+         're-derived whenever the plant changes (> 1); 0: kappa as given', 0.0, 1e6,
+         check=lambda v: None if v == 0 or v > 1 else 'must be 0 (off) or > 1'),
     Spec('rho', -0.1, 'cart-pendulum kinetic shaping rho (< 0 for the full law)', -1e6, 1e6),
     Spec('epsilon', -0.5, 'cart-pendulum potential shaping gain (< 0 for the full law)',
          -1e6, 1e6),
     Spec('damping', 5.0, 'dissipation gain of the full law (> 0)', 0.0, 1e6),
-    Spec('rotor_gain', 0.8, 'satellite rotor law gain k (> 1 - I3/lambda2)', -1e6, 1e6),
+    Spec('rotor_gain', 0.8, 'satellite rotor law gain k (> 1 - I3/lambda2); used while '
+         'rotor_gain_margin is 0', -1e6, 1e6),
+    Spec('rotor_gain_margin', 0.0, 'satellite: the rotor gain as this multiple of its bound '
+         '1 - I3/lambda2, re-derived whenever the plant changes (> 1); 0: rotor_gain as given',
+         0.0, 1e6, check=lambda v: None if v == 0 or v > 1 else 'must be 0 (off) or > 1'),
     Spec('spin_rate', 1.0, 'satellite middle-axis spin rate the LQR is designed for (rad/s)',
          -1e3, 1e3),
     Spec('wheel_rate', 1.65, 'unicycle: the wheel rate the law holds and is designed for '
@@ -99,14 +108,37 @@ SPECS = [
          'I (I + m R^2) wheel_rate^2 / J)', -1e6, 1e6),
 ]
 GAIN_PARAMETERS = {'gain': 'rotor_gain'}  # the law's field -> the parameter, where they differ
+# the state each system's law holds (from the parameters) and the coordinates of the loop it
+# closes there (nh_sim.control.delay_margin): the cart at rest under the upright pendulum;
+# the satellite spinning about its middle axis; the unicycle upright at its wheel rate
+EQUILIBRIA = {
+    'cart_pendulum': (lambda values: np.zeros(4), (0, 1, 2, 3)),
+    'satellite': (lambda values: np.array([1.0, 0, 0, 0, 0, values['spin_rate'], 0, 0, 0]),
+                  (4, 5, 6, 8)),
+    'unicycle_rotor': (lambda values: np.eye(10)[8] * values['wheel_rate'], (0, 6, 7, 8, 9)),
+}
+
+
+def gains_in_force(model, values) -> dict:
+    """``values`` with the gains given as margins over their plant-dependent bounds made
+    absolute for ``model``: κ = kappa_margin × M/m, k = rotor_gain_margin × (1 − I3/λ2)."""
+    if isinstance(model, CartPendulum) and values.get('kappa_margin'):
+        return values | {'kappa': values['kappa_margin']
+                         * shaping.CartPendulumShaping.kappa_bound(model)}
+    if isinstance(model, SatelliteRotor) and values.get('rotor_gain_margin'):
+        return values | {'rotor_gain': values['rotor_gain_margin']
+                         * shaping.SatelliteShaping.gain_bound(model)}
+    return values
 
 
 def make_law(model, values):
-    """The feedback x -> u of ``values['law']`` for ``model`` (None for off).
+    """The feedback x -> u of ``values['law']`` for ``model`` (None for off), its gains
+    given absolutely or as margins over their bounds (:func:`gains_in_force`).
 
     Raises :class:`~nh_sim.control.energy_shaping.GainError` naming the parameter
     (``name``) when the gains do not stabilise.
     """
+    values = gains_in_force(model, values)
     law = values['law']
     try:
         if law == 'off':
@@ -142,6 +174,9 @@ class StabiliserNode(GuardedNode):
 
     def __init__(self, node_name: str = 'stabiliser', **kwargs) -> None:
         super().__init__(node_name, **kwargs)
+        self._revision = 0  # the laws designed so far: the one in force is named by it
+        self._margin = (None, None)  # ((revision, period), the law's delay margin) computed
+        self._cannot_hold = False  # whether the answers are later than the margin
         system = declare(self, SPECS[:1])['system']
         self._model_class = SYSTEMS[system]
         self._topics = ('odom', 'joint_states') if system == 'satellite' else ('joint_states',)
@@ -193,6 +228,7 @@ class StabiliserNode(GuardedNode):
         except shaping.GainError as error:
             return error.name, str(error)
         self._values, self._model, self._law = values, model, law
+        self._revision += 1
         self._period_ns = round(1e9 / values['control_rate'])
         self._hold = None  # (stamp of the last evaluation of the law, its effort)
         return None
@@ -396,6 +432,44 @@ class StabiliserNode(GuardedNode):
         self._last_stamp, self._heard = stamp, heard
         self._effort, self._reason = effort, reason
         self._report(reason)
+        margin = self._delay_margin()
+        cannot_hold = margin is not None and self._lateness.uncovered > margin
+        if cannot_hold != self._cannot_hold:
+            self._cannot_hold = cannot_hold
+            if cannot_hold:
+                self.get_logger().error(self._falling_behind(margin))
+            self._publish_diagnostics()  # at once: before the plant is lost
+
+    def _delay_margin(self) -> float | None:
+        """The lateness the law in force holds near its equilibrium at the sampling period
+        seen (the publish period, or the hold of control_rate if longer), s; None while no
+        period is known, for law off, or where the law is only marginally stable there
+        (:func:`~nh_sim.control.delay_margin.law_delay_margin`; computed once per law and
+        period)."""
+        period = max(self._lateness.period, 1.0 / self._values['control_rate'])
+        key = (self._revision, period)
+        if self._law is None or not math.isfinite(period):
+            return None
+        if self._margin[0] != key:
+            state, coordinates = EQUILIBRIA[self._values['system']]
+            try:
+                margin = law_delay_margin(self._model, self._law, state(self._values),
+                                          coordinates, period)
+            except (ArithmeticError, ValueError, np.linalg.LinAlgError):
+                margin = None
+            self._margin = (key, margin)
+        return self._margin[1]
+
+    def _gains_in_force(self) -> str:
+        """The gains with plant-dependent bounds as the law in force uses them."""
+        values = gains_in_force(self._model, self._values)
+        names = {CartPendulum: ('kappa',), SatelliteRotor: ('rotor_gain',)}
+        return ' '.join(f'{name}={values[name]:.9g}'
+                        for name in names.get(self._model_class, ()))
+
+    def _falling_behind(self, margin: float) -> str:
+        return (f'falling behind: {self._lateness.uncovered:.3g} s late, the law cannot hold '
+                f'(delay margin {margin:.3g} s)')
 
     def _report(self, reason: str | None) -> None:
         """Log when the reason for not acting (or acting) changes, each kind at most once per
@@ -424,12 +498,17 @@ class StabiliserNode(GuardedNode):
         else:
             status.level = DiagnosticStatus.WARN
         status.message = 'acting' if acting else f'not acting: {self._reason}'
-        if not self._lateness.keeping_up:
+        margin = self._delay_margin()
+        if self._cannot_hold:
+            status.level = DiagnosticStatus.ERROR
+            status.message += f'; {self._falling_behind(margin)}'
+        elif not self._lateness.keeping_up:
             status.message += (f'; not keeping up: answers {self._lateness.mean:.3g} s late '
                                f'(max_lateness {self._lateness.bound:g} s)')
         last = self._last_stamp
         values = {
             'law': self._values['law'],
+            'law_revision': str(self._revision),
             'acting': str(acting),
             'reason': self._reason or '',
             'last_effort': ' '.join(f'{u:.9g}' for u in self._effort),
@@ -438,6 +517,8 @@ class StabiliserNode(GuardedNode):
             'answered_with_plans': str(self._plans.count),
             'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
+            'delay_margin': 'none' if margin is None else f'{margin:.6g}',
+            'gains_in_force': self._gains_in_force(),
             'callback_exceptions': str(self.callback_exception_count),
         } | self._plant.report() | self._lateness.report()
         stamp = msgs.time_msg(0.0 if last is None else last * 1e-9)
