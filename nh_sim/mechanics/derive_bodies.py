@@ -142,6 +142,25 @@ class Kinematics:
         rotation = self.omega[body.frame].to_matrix(axes).jacobian(self.q_dot)
         return self.parse(body.mass, f'{what}: its mass'), translation, rotation, inertia
 
+    def inertia_forces(self):
+        """h(q, q') of M(q) q'' + h = Q: the generalised inertia forces at q'' = 0 and ∂V/∂q.
+
+        Body by body (Kane's form of d/dt ∂T/∂q' − ∂T/∂q): m Jvᵀ (J̇v q') for the mass
+        centre and Jωᵀ (I (J̇ω q') + Ω × I ω) for the rotation, ω = Jω q' in the
+        components of the frame F that the inertia is constant in, Ω that frame's angular
+        velocity (ω itself when F is the body's frame), J̇ q' = Σ_j ∂(J q')/∂q_j q_j'."""
+        rates = sp.Matrix(self.q_dot)
+        force = sp.Matrix([sp.diff(self.potential, c) for c in self.q])
+        for body, (m, jv, jw, inertia) in zip(self.declaration.bodies, self.body_terms):
+            axes = self.frames[body.inertia_frame or body.frame]
+            velocity, omega = jv * rates, jw * rates
+            frame_rate = self.omega[body.inertia_frame or body.frame].to_matrix(axes)
+            momentum = inertia * omega
+            force += m * jv.T * (velocity.jacobian(self.q) * rates)
+            force += jw.T * (inertia * (omega.jacobian(self.q) * rates)
+                             + frame_rate.cross(momentum))
+        return force
+
     def momentum(self, rates):
         """M(q) q' at q' = ``rates`` (columns of them): Σ m Jvᵀ Jv q' + Jωᵀ I Jω q'."""
         rates = sp.Matrix(rates)

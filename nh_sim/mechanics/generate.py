@@ -625,6 +625,8 @@ def main(argv=None) -> int:
                  lambda d=d, m=m: vakonomic.generate(d, m)) for d, m in VAKONOMIC]
     sources += [(OUTPUT / f'{d.name}{generate_bodies.SUFFIX}.py',
                  lambda d=d: generate_bodies.generate(d)) for d in BODIES]
+    sources += [(OUTPUT / f'{d.name}{generate_bodies.MOTION_SUFFIX}.py',
+                 lambda d=d: generate_bodies.generate_motion(d)) for d in BODIES]
     different = []
     for path, source in sources:
         text = source()

@@ -421,7 +421,8 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
     title='The Whipple bicycle (Meijaard, Papadopoulos, Ruina & Schwab 2007): four bodies, '
           'knife-edge wheels rolling without slip',
     # the rear contact (x, y); the rear frame's yaw ψ, roll φ, pitch θ; the steer δ about
-    # the steer axis; the wheels' rotations θR, θF relative to the frames they turn in
+    # the steer axis; the wheels' rotations relative to the frames they turn in, positive
+    # rolling forwards (the paper's θR, θF negated: they turn about −y, y pointing right)
     coordinates=('x', 'y', 'yaw', 'roll', 'pitch', 'steer', 'rear_wheel', 'front_wheel'),
     parameters=(
         _bicycle_parameter('wheelbase', 'w', 1.02, 'wheelbase'),
@@ -441,10 +442,10 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
     frames=(
         Frame('leaned', GROUND, (('z', 'yaw'), ('x', 'roll'))),
         Frame('rear_frame', 'leaned', (('y', 'pitch'),)),
-        Frame('rear_wheel', 'rear_frame', (('y', 'rear_wheel'),)),
+        Frame('rear_wheel', 'rear_frame', (('y', '-rear_wheel'),)),
         # about the steer axis, down and forwards: at δ = 0 the front frame is the rear's
         Frame('front_frame', 'rear_frame', ((('sin(lam)', '0', 'cos(lam)'), 'steer'),)),
-        Frame('front_wheel', 'front_frame', (('y', 'front_wheel'),)),
+        Frame('front_wheel', 'front_frame', (('y', '-front_wheel'),)),
     ),
     points=(
         Point('rear_contact', ORIGIN, ('x', 'y', '0'), GROUND),
@@ -473,8 +474,8 @@ WHIPPLE_BICYCLE = BodiesDeclaration(
     # the paper's f = (Tφ, Tδ): a lean torque on the rear frame about the roll axis, the
     # steer torque between the frames; and the pedalling torque on the rear wheel
     inputs=(('lean', 'roll_dot'), ('steer', 'steer_dot'), ('pedal', 'rear_wheel_dot')),
-    # upright straight running at the forward speed v = −θR' rR (§2 of the paper)
-    steady=(Steady('upright', 'v', (('rear_wheel', '-v/rR'),), ('roll', 'steer')),),
+    # upright straight running at the forward speed v = rR θR' (§2 of the paper: −θR' rR)
+    steady=(Steady('upright', 'v', (('rear_wheel', 'v/rR'),), ('roll', 'steer')),),
 )
 
 # The declarations of bodies (their steady motions' linearisations are generated)

@@ -1,0 +1,183 @@
+"""The nonlinear Whipple bicycle (Meijaard, Papadopoulos, Ruina & Schwab 2007, §2).
+
+Four rigid bodies (rear wheel, rear frame with the rider, front frame, front wheel),
+knife-edge wheels rolling without slip, declared once as
+:data:`nh_sim.mechanics.systems.WHIPPLE_BICYCLE`. Its coordinates are the rear contact
+(x, y), the rear frame's yaw ψ, roll φ and pitch θ, the steer δ and the wheels'
+rotations; the axes are the paper's (x forwards, y to the right, z down), the wheels'
+rotations positive rolling forwards. The state is the coordinates and the three
+independent speeds (φ', δ', the rear wheel's rate); the other five rates follow from the
+four no-slip rows and the holonomic constraint's gradient, C(q) q' = 0.
+
+The equations are generated (``nh_sim/models/generated/whipple_bicycle.py``): with the
+mass matrix M(q), the inertia and gravity forces h(q, q'), the inputs' forces Q u and the
+constraint forces Cᵀ λ, Lagrange–d'Alembert's
+
+    M q'' + h = Q u + Cᵀ λ,   C q'' + Ċ q' = 0
+
+are solved for (q'', λ) at every evaluation (a 13 × 13 linear system). The pitch is not
+integrated: every evaluation first puts it on the root of the holonomic constraint (the
+front wheel on the ground) by Newton's iteration (:mod:`nh_sim.models.bicycle_pitch`),
+so it is kept exactly, not only its rate. The energy T + V is conserved without inputs.
+
+The linearisation of these equations about upright straight running is the paper's
+(3.9) (:mod:`nh_sim.models.bicycle_linear`): its eigenvalues are the rates at which a
+small roll grows or decays here (test/test_bicycle.py).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from nh_sim.mechanics.systems import WHIPPLE_BICYCLE
+from nh_sim.models.base import Model, Outputs
+from nh_sim.models.bicycle_linear import problem
+from nh_sim.models.bicycle_pitch import PitchSolver
+from nh_sim.models.declared import declared_parameters
+from nh_sim.models.generated import whipple_bicycle as _generated
+from nh_sim.rotations import about_x, about_z, from_rotation_vector, multiply
+
+COORDINATES = WHIPPLE_BICYCLE.coordinates
+SPEEDS = tuple(name for name, _ in WHIPPLE_BICYCLE.speeds)
+INDEPENDENT = tuple(COORDINATES.index(rate[:-len('_dot')]) for _, rate in
+                    WHIPPLE_BICYCLE.speeds)
+DEPENDENT = tuple(i for i in range(len(COORDINATES)) if i not in INDEPENDENT)
+PITCH = COORDINATES.index('pitch')
+FALL_ROLL = 1.2  # rad: the rear frame rolled this far is on the ground (a fall)
+
+
+def fall(roll: float) -> str | None:
+    if abs(roll) >= FALL_ROLL:
+        return f'fell over: roll {roll:.3f} rad (|roll| >= {FALL_ROLL})'
+    return None
+
+
+class WhippleBicycle(Model):
+    """The Whipple bicycle; defaults: the benchmark bicycle (Table 1 of the paper)."""
+
+    default_integrator = 'dopri5'
+    name = 'whipple_bicycle'
+    parameters = declared_parameters(WHIPPLE_BICYCLE)
+    state_names = (*COORDINATES, *SPEEDS)
+    input_names = WHIPPLE_BICYCLE.input_names  # lean torque Tφ, steer torque Tδ, pedal
+    joint_names = ('steer', 'rear_wheel', 'front_wheel', 'roll', 'pitch')
+
+    def __init__(self, **values: float) -> None:
+        super().__init__(**values)
+        bound = self.parameter_values
+        object.__setattr__(self, '_pitch', PitchSolver(**bound))
+        for name in ('constraint_matrix', 'dynamics', 'input_matrix', 'energy', 'drawing'):
+            object.__setattr__(self, f'_{name}', getattr(_generated, name)(**bound))
+        object.__setattr__(self, '_inputs', np.array(self._input_matrix((0.0,) * 8)).T)
+
+    @classmethod
+    def consistency_problem(cls, values):
+        """Not a bicycle: a mass or inertia that is not one, or a front wheel that cannot
+        touch the ground (:func:`nh_sim.models.bicycle_linear.problem`)."""
+        return problem(values)
+
+    def default_state(self):
+        """Upright, straight ahead at 5 m/s (in the self-stable band)."""
+        state = np.zeros(len(self.state_names))
+        state[self.state_names.index('rear_wheel_rate')] = 5.0 / self.rear_wheel_radius
+        return state
+
+    def state_problem(self, x):
+        reason = super().state_problem(x)
+        if reason is None:
+            try:
+                self._pitch.pitch(x[3], x[5], x[PITCH])
+            except ValueError as error:
+                return str(error)
+        return reason
+
+    def coordinates(self, x) -> list[float]:
+        """q with the pitch on the holonomic constraint's root near x's pitch."""
+        q = [float(v) for v in x[:8]]
+        q[PITCH] = self._pitch.pitch(q[3], q[5], q[PITCH])
+        return q
+
+    def velocities(self, q, speeds) -> np.ndarray:
+        """q' from the independent speeds: C_d q'_d = −C_i s."""
+        c = np.array(self._constraint_matrix(q))
+        q_dot = np.zeros(8)
+        q_dot[list(INDEPENDENT)] = speeds
+        q_dot[list(DEPENDENT)] = np.linalg.solve(c[:, DEPENDENT], -c[:, INDEPENDENT] @ speeds)
+        return q_dot, c
+
+    def rates(self, x, u):
+        q = self.coordinates(x)
+        q_dot, c = self.velocities(q, np.asarray(x[8:11], dtype=float))
+        mass, force, drift = self._dynamics(q, q_dot.tolist())
+        k = c.shape[0]
+        system = np.zeros((8 + k, 8 + k))
+        system[:8, :8] = mass
+        system[:8, 8:] = -c.T
+        system[8:, :8] = c
+        right = np.concatenate([self._inputs @ np.asarray(u, dtype=float) - force,
+                                -np.asarray(drift)])
+        q_ddot = np.linalg.solve(system, right)[:8]
+        return (*q_dot.tolist(), *q_ddot[list(INDEPENDENT)].tolist())
+
+    def constrain(self, mode, t, x, command):
+        """The pitch put back on the root of the holonomic constraint."""
+        state = [float(v) for v in x]
+        state[PITCH] = self._pitch.pitch(state[3], state[5], state[PITCH])
+        return state
+
+    def fault(self, x):
+        return fall(x[3])
+
+    def energy(self, x):
+        q = self.coordinates(x)
+        q_dot, _ = self.velocities(q, np.asarray(x[8:11], dtype=float))
+        return self._energy(q, q_dot.tolist())
+
+    def forward_speed(self, x) -> float:
+        """The rear contact's speed along the heading (m/s)."""
+        return self.rear_wheel_radius * float(x[10])
+
+    def points(self, x) -> dict[str, np.ndarray]:
+        """The declared points and the wheels' axles (``rear_axle``, ``front_axle``), ground
+        components in the paper's axes (z down)."""
+        rows = self._drawing(self.coordinates(x))
+        names = [p.name for p in WHIPPLE_BICYCLE.points] + ['rear_axle', 'front_axle']
+        return {name: np.array(row) for name, row in zip(names, rows)}
+
+    def applied_efforts(self, mode, t, x, command):
+        """The lean torque on roll, the steer torque on steer, the pedal on the rear wheel."""
+        lean, steer, pedal = (float(v) for v in command)
+        return (steer, pedal, 0.0, lean, 0.0)
+
+    def outputs(self, x) -> Outputs:
+        """Odometry at the rear contact in REP-103 axes (x forwards, y left, z up: the
+        paper's y and z negated), oriented as the rear frame: its yaw ψ, roll φ, pitch θ
+        are −ψ, φ, −θ about z, x, y there; body twist in those axes. The joints are the
+        declaration's coordinates (steer, roll and pitch in the paper's axes)."""
+        q = self.coordinates(x)
+        q_dot, _ = self.velocities(q, np.asarray(x[8:11], dtype=float))
+        yaw, roll, pitch = q[2], q[3], q[4]
+        yaw_dot, roll_dot, pitch_dot = q_dot[2], q_dot[3], q_dot[4]
+        orientation = multiply(multiply(about_z(-yaw), about_x(roll)),
+                               from_rotation_vector((0.0, -pitch, 0.0)))
+        # the rear frame's angular velocity in its own (paper) axes
+        cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
+        leaned = (roll_dot, yaw_dot * sr, yaw_dot * cr)  # ψ' z + φ' x in the leaned axes
+        wx = cp * leaned[0] - sp * leaned[2]
+        wy = leaned[1] + pitch_dot
+        wz = sp * leaned[0] + cp * leaned[2]
+        # the rear contact's velocity (x', y', 0) in the rear frame's axes
+        vx, vy = q_dot[0], q_dot[1]
+        cy, sy = math.cos(yaw), math.sin(yaw)
+        heading, lateral = cy * vx + sy * vy, -sy * vx + cy * vy  # in the leaned axes: ...
+        lx, ly, lz = heading, cr * lateral, -sr * lateral
+        bx, by, bz = cp * lx - sp * lz, ly, sp * lx + cp * lz
+        joints = (q[5], q[6], q[7], roll, pitch)
+        rates = (q_dot[5], q_dot[6], q_dot[7], roll_dot, pitch_dot)
+        return Outputs(position=(q[0], -q[1], 0.0), orientation=orientation,
+                       linear_velocity=(float(bx), float(-by), float(-bz)),
+                       angular_velocity=(float(wx), float(-wy), float(-wz)),
+                       joint_positions=tuple(float(v) for v in joints),
+                       joint_velocities=tuple(float(v) for v in rates))
