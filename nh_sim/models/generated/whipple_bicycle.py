@@ -1019,58 +1019,6 @@ def energy(wheelbase, trail, steer_axis_tilt, gravity, rear_wheel_radius, rear_w
     return energy
 
 
-def holonomic(wheelbase, trail, steer_axis_tilt, gravity, rear_wheel_radius, rear_wheel_mass, rear_wheel_inertia_xx, rear_wheel_inertia_yy, rear_frame_com_x, rear_frame_com_z, rear_frame_mass, rear_frame_inertia_xx, rear_frame_inertia_yy, rear_frame_inertia_zz, rear_frame_inertia_xz, front_frame_com_x, front_frame_com_z, front_frame_mass, front_frame_inertia_xx, front_frame_inertia_yy, front_frame_inertia_zz, front_frame_inertia_xz, front_wheel_radius, front_wheel_mass, front_wheel_inertia_xx, front_wheel_inertia_yy):
-    """(f(q), ∂f/∂('pitch',)) of the holonomic constraints f(q) = 0 at the coordinates q."""
-    w = wheelbase
-    c = trail
-    lam = steer_axis_tilt
-    rR = rear_wheel_radius
-    rF = front_wheel_radius
-    _z13 = cos(lam)
-    _z14 = sin(lam)
-    _z15 = (_z14*_z14)
-    _z16 = (_z13*_z13)
-    _z17 = _z15 + _z16
-    _z18 = 1/sqrt(_z17)
-    _z19 = _z13*_z18
-    _z20 = _z14*_z18
-    _z21 = 1/_z17
-    _z22 = _z13*_z14*_z21
-    _z23 = _z15*_z21
-    _z24 = _z16*_z21
-    _z2 = -_z22
-    _z4 = 1 - _z23
-    _z6 = 1 - _z24
-    _z8 = -_z20
-    _z9 = -c - w
-    _z10 = -2*_z20
-    _z11 = 2*_z19
-    _z12 = -1/2*rF
-    def holonomic(_coordinates):
-        _, _, _, roll, pitch, steer, _, _ = _coordinates
-        _z25 = cos(roll)
-        _z26 = _z25*rR
-        _z27 = sin(pitch)
-        _z28 = _z25*_z27
-        _z29 = cos(pitch)
-        _z30 = sin(roll)
-        _z31 = cos(steer)
-        _z32 = sin(steer)
-        _z33 = _z28*_z32
-        _z34 = _z25*_z29
-        _z35 = _z32*_z34
-        _z38 = _z30*_z32
-        _z36 = _z19*_z33 + _z20*_z35 + _z30*_z31
-        _z37 = sqrt(1 - (_z36*_z36))
-        _z39 = _z2*_z31 + _z22
-        _z40 = _z34*_z39
-        _z41 = _z23 + _z31*_z4
-        _z42 = _z24 + _z31*_z6
-        _z43 = _z28*_z39
-        return (_z26*_z29 - _z26 + _z28*_z9 + _z37*rF - c*(_z19*_z38 - _z28*_z41 + _z40) - rF*(_z34*_z42 + _z38*_z8 - _z43),), ((_z12*_z36*(_z10*_z33 + _z11*_z35)/_z37 + _z25*_z29*_z9 - _z26*_z27 - c*(-_z34*_z41 - _z43) - rF*(-_z28*_z42 - _z40),),)
-    return holonomic
-
-
 def drawing(wheelbase, trail, steer_axis_tilt, gravity, rear_wheel_radius, rear_wheel_mass, rear_wheel_inertia_xx, rear_wheel_inertia_yy, rear_frame_com_x, rear_frame_com_z, rear_frame_mass, rear_frame_inertia_xx, rear_frame_inertia_yy, rear_frame_inertia_zz, rear_frame_inertia_xz, front_frame_com_x, front_frame_com_z, front_frame_mass, front_frame_inertia_xx, front_frame_inertia_yy, front_frame_inertia_zz, front_frame_inertia_xz, front_wheel_radius, front_wheel_mass, front_wheel_inertia_xx, front_wheel_inertia_yy):
     """The ground components of the points ('rear_contact', 'rear_centre', 'rear_frame_com', 'steer_axis', 'front_centre', 'front_frame_com'), then of the wheels' axles, as tuples."""
     w = wheelbase
