@@ -14,6 +14,7 @@ from nh_sim.mechanics.yaml_system import SystemFileError
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            HeisenbergSystem, RollerRacer, SatelliteRotor, TodaLattice,
                            UnicycleRotor, VerticalDisk)
+from nh_sim.models.bicycle import WhippleBicycle
 from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
@@ -121,6 +122,7 @@ SIMULATORS = {
     'rattleback_sim': Rattleback,  # shape ellipsoid (the default)
     'heisenberg_sim': HeisenbergSystem,
     'ball_sim': RollingBall,
+    'bicycle_sim': WhippleBicycle,
 }
 
 sleigh_sim = simulator(ChaplyginSleigh, 'sleigh_sim')
@@ -131,6 +133,7 @@ satellite_sim = simulator(SatelliteRotor, 'satellite_sim')
 falling_disk_sim = simulator(FallingDisk, 'falling_disk_sim')
 heisenberg_sim = simulator(HeisenbergSystem, 'heisenberg_sim')
 ball_sim = simulator(RollingBall, 'ball_sim')
+bicycle_sim = simulator(WhippleBicycle, 'bicycle_sim')
 
 
 def chosen_simulator(executable: str):
