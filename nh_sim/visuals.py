@@ -280,6 +280,32 @@ def ball(model, x) -> list[Shape]:
                   0.1 * a, RED)]
 
 
+def _axis_onto(v):
+    """The turn taking the local z onto the unit vector v (about z × v)."""
+    s = math.hypot(v[0], v[1])
+    angle = math.atan2(s, v[2])
+    if s == 0.0:
+        return IDENTITY if v[2] > 0 else about_x(math.pi)
+    return rotations.from_rotation_vector((-v[1] / s * angle, v[0] / s * angle, 0.0))
+
+
+def bicycle(model, x) -> list[Shape]:
+    """Meijaard et al. 2007: both wheels (cylinders at their centres along their axles),
+    the frame (a line from the rear wheel's centre to the rear frame's mass centre, the
+    rider's) and the fork (from the front wheel's centre to the front frame's mass
+    centre), at the declared points of the model (the paper's axes, z down: y and z are
+    negated here)."""
+    points = {name: (float(v[0]), -float(v[1]), -float(v[2]))
+              for name, v in model.points(x).items()}
+    rear, front = model.rear_wheel_radius, model.front_wheel_radius
+    return [Shape('rear_wheel', 'cylinder', points['rear_centre'],
+                  _axis_onto(points['rear_axle']), (2 * rear, 2 * rear, 0.1 * rear), DARK),
+            Shape('front_wheel', 'cylinder', points['front_centre'],
+                  _axis_onto(points['front_axle']), (2 * front, 2 * front, 0.1 * front), DARK),
+            _line('frame', points['rear_centre'], points['rear_frame_com'], 0.1 * rear, BLUE),
+            _line('fork', points['front_centre'], points['front_frame_com'], 0.1 * front, RED)]
+
+
 DESCRIPTIONS: dict[str, Callable] = {
     'disk': vertical_disk,
     'disk_vakonomic': vertical_disk,
@@ -297,6 +323,7 @@ DESCRIPTIONS: dict[str, Callable] = {
     'rattleback_paraboloid': rattleback,
     'heisenberg': heisenberg,
     'ball': ball,
+    'whipple_bicycle': bicycle,
 }
 
 

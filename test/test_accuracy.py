@@ -31,6 +31,7 @@ SHIPPED_ACCURACY = [
     ('rattleback_sim', {}, HORIZON, 1e-6),  # dop853 at 1e-11 (issue 20: 1e-6 over 10 s)
     ('ball_sim', {}, HORIZON, 2e-12),
     ('heisenberg_sim', {}, HORIZON, 2e-13),
+    ('bicycle_sim', {}, HORIZON, 3e-10),
 ]
 # the reference's tolerance where 1e-12 is not tighter than the simulator's own DOP853
 TIGHTER = {'rattleback_sim': 1e-13, 'ball_sim': 1e-13}

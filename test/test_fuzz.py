@@ -55,6 +55,8 @@ FREE_MOTION = {
     'rattleback_sim': [math.cos(0.05), math.sin(0.05), 0.0, 0.0, 0.0, 0.5, -5.0, 0.1, -0.2],
     # turned 0.2 rad about axis 1, rolling and spinning
     'ball_sim': [0.1, -0.2, math.cos(0.1), math.sin(0.1), 0.0, 0.0, 2.0, -1.0, 3.0],
+    # leaning and steering at 5 m/s (rear_wheel_rate = v/rR)
+    'bicycle_sim': [0.1, -0.2, 0.3, 0.05, 0.0, 0.1, 0.0, 0.0, 0.2, -0.3, 16.7],
 }
 ORACLE_PERIODS = 4
 

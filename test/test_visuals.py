@@ -16,6 +16,7 @@ from nh_sim.main import SIMULATORS
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            HeisenbergSystem, KnifeEdge, RollerRacer, SatelliteRotor, TodaLattice,
                            UnicycleRotor, VakonomicDisk, VakonomicKnifeEdge, VerticalDisk)
+from nh_sim.models.bicycle import WhippleBicycle
 from nh_sim.models.rattleback import ParaboloidRattleback, Rattleback
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.visuals import shapes
@@ -182,7 +183,37 @@ def expect_ball(model, state):
             'axis_1': {'points': [centre, centre + model.radius * q[:, 0]]}}
 
 
+def expect_bicycle(model, state):
+    """The wheels' centres and the frames' mass centres rebuilt from the paper's geometry
+    (§2, Fig. 1) with scipy's rotations: the rear frame yaw ψ about z, roll φ about x,
+    pitch θ about y (z down), the front frame turned from it by δ about the steer axis
+    (sin λ, 0, cos λ); the pitch the model's root of the front wheel's contact."""
+    pitch = model.coordinates(state)[4]
+    yaw, roll, steer = state[2], state[3], state[5]
+    lam, rr, rf, w, c = (model.steer_axis_tilt, model.rear_wheel_radius,
+                         model.front_wheel_radius, model.wheelbase, model.trail)
+    leaned = Rotation.from_euler('ZX', [yaw, roll])
+    rear = leaned * Rotation.from_euler('Y', pitch)
+    front = rear * Rotation.from_rotvec(steer * np.array([math.sin(lam), 0.0, math.cos(lam)]))
+    rear_centre = np.array([state[0], state[1], 0.0]) + leaned.apply([0.0, 0.0, -rr])
+    steer_foot = rear_centre + rear.apply([w + c, 0.0, rr])
+    front_centre = steer_foot + front.apply([-c, 0.0, -rf])
+    com_b = rear_centre + rear.apply([model.rear_frame_com_x, 0.0, model.rear_frame_com_z + rr])
+    com_h = steer_foot + front.apply([model.front_frame_com_x - w - c, 0.0,
+                                      model.front_frame_com_z])
+    flip = np.array([1.0, -1.0, -1.0])  # the paper's axes to REP-103's
+    return {'rear_wheel': {'position': flip * rear_centre, 'z': flip * rear.apply([0, 1, 0])},
+            'front_wheel': {'position': flip * front_centre,
+                            'z': flip * front.apply([0, 1, 0])},
+            'frame': {'points': [flip * rear_centre, flip * com_b]},
+            'fork': {'points': [flip * front_centre, flip * com_h]}}
+
+
 def random_state(model_class, rng):
+    if model_class is WhippleBicycle:  # rolls and steers where the front wheel touches
+        state = rng.uniform(-3.0, 3.0, len(model_class.state_names))
+        state[[3, 5]] = rng.uniform(-0.6, 0.6, 2)
+        return state
     if model_class is GeneralisedRigidBody:
         skew = rng.normal(size=(3, 3))
         return np.concatenate([Rotation.random(random_state=rng).as_matrix().ravel(),
@@ -217,6 +248,8 @@ RANDOM_PARAMETERS = {
     Rattleback: lambda rng: {'semi_axes': tuple(rng.uniform(0.02, 0.3, 3)), 'com_offset': 0.0},
     ParaboloidRattleback: lambda rng: {'vertex_depth': rng.uniform(0.001, 0.1)},
     RollingBall: lambda rng: {'radius': rng.uniform(0.01, 2.0)},
+    WhippleBicycle: lambda rng: {'trail': rng.uniform(0.0, 0.15),
+                                 'steer_axis_tilt': rng.uniform(0.0, 0.5)},
 }
 EXPECTED = {VerticalDisk: expect_disk, VakonomicDisk: expect_disk,
             ChaplyginSleigh: expect_sleigh, RollerRacer: expect_roller_racer,
@@ -227,7 +260,7 @@ EXPECTED = {VerticalDisk: expect_disk, VakonomicDisk: expect_disk,
             TodaLattice: expect_toda, GeneralisedRigidBody: expect_rigid_body,
             Rattleback: expect_rattleback, ParaboloidRattleback: expect_rattleback,
             HeisenbergSystem: expect_heisenberg,
-            RollingBall: expect_ball}
+            RollingBall: expect_ball, WhippleBicycle: expect_bicycle}
 
 
 @pytest.mark.parametrize('model_class', list(EXPECTED), ids=lambda c: c.__name__)
