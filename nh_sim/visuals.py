@@ -323,7 +323,7 @@ DESCRIPTIONS: dict[str, Callable] = {
     'rattleback_paraboloid': rattleback,
     'heisenberg': heisenberg,
     'ball': ball,
-    'whipple_bicycle': bicycle,
+    'bicycle': bicycle,
 }
 
 

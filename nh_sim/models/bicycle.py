@@ -58,7 +58,7 @@ class WhippleBicycle(Model):
     """The Whipple bicycle; defaults: the benchmark bicycle (Table 1 of the paper)."""
 
     default_integrator = 'dopri5'
-    name = 'whipple_bicycle'
+    name = 'bicycle'  # its simulator is bicycle_sim (a controller's plant_node)
     parameters = declared_parameters(WHIPPLE_BICYCLE)
     state_names = (*COORDINATES, *SPEEDS)
     input_names = WHIPPLE_BICYCLE.input_names  # lean torque Tφ, steer torque Tδ, pedal
@@ -134,6 +134,21 @@ class WhippleBicycle(Model):
         q = self.coordinates(x)
         q_dot, _ = self.velocities(q, np.asarray(x[8:11], dtype=float))
         return self._energy(q, q_dot.tolist())
+
+    def linearisation(self, x, u, step: float = 1e-6):
+        """(∂f/∂x, ∂f/∂u) of ``rates`` at (x, u) by central differences (the delay margin
+        of a law, :mod:`nh_sim.control.delay_margin`; at upright straight running it is
+        the generated (3.9), test/test_bicycle.py)."""
+        def column(f, z, i):
+            z = np.array(z, dtype=float)
+            h = step * max(1.0, abs(z[i]))
+            up, down = z.copy(), z.copy()
+            up[i] += h
+            down[i] -= h
+            return (np.array(f(up)) - np.array(f(down))) / (2 * h)
+        jx = np.column_stack([column(lambda z: self.rates(z, u), x, i) for i in range(len(x))])
+        ju = np.column_stack([column(lambda w: self.rates(x, w), u, i) for i in range(len(u))])
+        return jx, ju
 
     def forward_speed(self, x) -> float:
         """The rear contact's speed along the heading (m/s)."""

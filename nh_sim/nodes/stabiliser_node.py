@@ -5,7 +5,11 @@
 reads the attitude and body rates from ``odom`` and the rotor from
 ``joint_states`` (joint ``rotor``); ``system: unicycle_rotor`` reads the tilt, rotor
 and wheel from ``joint_states`` (joints ``wheel``, ``rotor``, ``tilt``; the law needs
-no heading) and answers ``effort_cmd = [u_psi, u_chi]``. The laws are in
+no heading) and answers ``effort_cmd = [u_psi, u_chi]``; ``system: bicycle`` reads the
+roll, steer and rear wheel from ``joint_states`` (joints ``steer``, ``rear_wheel``,
+``front_wheel``, ``roll``, ``pitch``) and answers ``effort_cmd = [0, T_delta, 0]``, the
+steer torque of an LQR law scheduled on the measured speed
+(:mod:`nh_sim.control.bicycle`; law ``lqr`` only). The other laws are in
 :mod:`nh_sim.control.energy_shaping`; the plant parameters are declared with
 the same names and defaults as the simulator's.
 
@@ -44,9 +48,11 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import energy_shaping as shaping
+from nh_sim.control.bicycle import BicycleBalance
 from nh_sim.control.closed_loop import held_feedback
 from nh_sim.control.delay_margin import law_delay_margin
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
+from nh_sim.models.bicycle import WhippleBicycle
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
@@ -58,7 +64,7 @@ from nh_sim.nodes.planner_node import NEWEST
 from nh_sim.nodes.sim_node import QOS
 
 SYSTEMS = {'cart_pendulum': CartPendulum, 'satellite': SatelliteRotor,
-           'unicycle_rotor': UnicycleRotor}
+           'unicycle_rotor': UnicycleRotor, 'bicycle': WhippleBicycle}
 DIAGNOSTICS_PERIOD = 1.0  # s of steady wall time
 LOG_PERIOD = 1.0  # s of wall time between warnings of one kind
 
@@ -106,6 +112,9 @@ SPECS = [
     Spec('tilt_rate_gain', 1.6, 'unicycle: k_d', -1e6, 1e6),
     Spec('rotor_rate_gain', 0.025, 'unicycle: k_r of the full law (the sign of m g R - '
          'I (I + m R^2) wheel_rate^2 / J)', -1e6, 1e6),
+    Spec('bicycle_speed', 5.0, 'bicycle: the forward speed (m/s) at which the delay margin '
+         'in /diagnostics is computed; the law itself is scheduled on the measured speed',
+         0.5, 10.0),
 ]
 GAIN_PARAMETERS = {'gain': 'rotor_gain'}  # the law's field -> the parameter, where they differ
 # the state each system's law holds (from the parameters) and the coordinates of the loop it
@@ -116,6 +125,10 @@ EQUILIBRIA = {
     'satellite': (lambda values: np.array([1.0, 0, 0, 0, 0, values['spin_rate'], 0, 0, 0]),
                   (4, 5, 6, 8)),
     'unicycle_rotor': (lambda values: np.eye(10)[8] * values['wheel_rate'], (0, 6, 7, 8, 9)),
+    # upright straight running at bicycle_speed (the rear wheel's rate v/rR); the loop of
+    # roll, steer and their rates
+    'bicycle': (lambda values: np.eye(11)[10] * values['bicycle_speed']
+                / values['rear_wheel_radius'], (3, 5, 8, 9)),
 }
 
 
@@ -151,6 +164,11 @@ def make_law(model, values):
                 return shaping.CartPendulumShaping(model, values['kappa'])
             return shaping.CartPendulumShaping.full(model, values['kappa'], values['rho'],
                                                     values['epsilon'], values['damping'])
+        if isinstance(model, WhippleBicycle):
+            if law != 'lqr':
+                raise shaping.GainError('law', f'the bicycle has the law lqr (or off), not '
+                                        f'{law!r}')
+            return BicycleBalance.linear_quadratic(model)
         if isinstance(model, UnicycleRotor):
             wheel = values['wheel_rate'], values['wheel_gain']
             if law == 'lqr':
@@ -341,6 +359,15 @@ class StabiliserNode(GuardedNode):
             # heading and contact point are not measured here: the law does not use them
             state = np.array([theta, chi, psi, 0, 0, 0, theta_dot, chi_dot, psi_dot, 0],
                              dtype=float)
+        elif self._model_class is WhippleBicycle:
+            values, reason = joint_values(self._latest[topic][1], WhippleBicycle.joint_names)
+            if reason is not None:
+                return None, reason
+            (steer, steer_dot), (rear, rear_dot), (front, _), (roll, roll_dot), (pitch, _) = \
+                values
+            # the position and yaw are not measured here: the law does not use them
+            state = np.array([0, 0, 0, roll, pitch, steer, rear, front, roll_dot, steer_dot,
+                              rear_dot], dtype=float)
         else:
             partner = 'odom' if topic == 'joint_states' else 'joint_states'
             if partner not in self._latest:
