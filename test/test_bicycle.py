@@ -210,3 +210,90 @@ def test_the_shipped_bicycle_in_lock_step_is_the_model(shipped_sim, probe):
     since = len(diagnostics)
     probe.wait_for(lambda: (diagnostics_of(diagnostics[since:], NODE) or {}).get('_level')
                    == DiagnosticStatus.OK, 30.0, 'the fault cleared by ~/reset')
+
+
+# --- balance control: stabiliser system: bicycle ------------------------------------
+
+def test_the_linearisation_of_the_nonlinear_model_is_the_generated_one():
+    """∂f/∂x, ∂f/∂u of the nonlinear rates at upright straight running (central
+    differences) on (φ, δ, φ', δ') equal (A, B) of the generated (3.9)."""
+    model = WhippleBicycle()
+    loop = [ROLL, STEER, ROLL_RATE, STEER_RATE]
+    for speed in (2.0, 5.0, 8.0):
+        jx, ju = model.linearisation(upright(model, speed), [0.0, 0.0, 0.0])
+        a, b = LinearBicycle().state_matrices(speed)
+        assert np.allclose(jx[np.ix_(loop, loop)], a, rtol=0, atol=1e-8)
+        assert np.allclose(ju[loop][:, :2], b, rtol=0, atol=1e-8)
+
+
+@pytest.mark.parametrize('speed', [2.0, 8.0])
+def test_the_scheduled_lqr_holds_the_bicycle_outside_its_self_stable_band(speed):
+    """In-process, sampled at 50 Hz as over topics: from a 0.1 rad roll at 2 m/s (weave
+    unstable) and 8 m/s (capsize unstable) the roll is below 1e-3 rad after 6 s; without
+    the law it falls (2 m/s) or keeps leaning (8 m/s)."""
+    from nh_sim.control.closed_loop import run_closed_loop
+    from nh_sim.nodes.stabiliser_node import SPECS, make_law
+    model = WhippleBicycle()
+    values = {s.name: s.default for s in SPECS} | model.parameter_values | {'law': 'lqr'}
+    law = make_law(model, values)
+    x0 = upright(model, speed, roll=0.1)
+    times, states, efforts = run_closed_loop(model, law, x0, 8.0, dt=0.005, period=0.02,
+                                             max_effort=50.0, every=4)
+    late = np.max(np.abs(states[times > 6.0, ROLL]))
+    print(f'{speed} m/s: |roll| after 6 s below {late:.1e} rad, largest steer torque '
+          f'{np.max(np.abs(efforts[:, 1])):.2f} N m')
+    assert late < 1e-3
+    assert np.all(efforts[:, [0, 2]] == 0.0)
+    sim = Simulation(model, 'dynamic', 0.02, x0, 'dopri5', TOLERANCE)
+    sim.run(8.0)
+    assert sim.fault is not None or abs(sim.state[ROLL]) > 0.1
+
+
+def test_the_bicycle_has_the_lqr_law_only():
+    from nh_sim.control.energy_shaping import GainError
+    from nh_sim.nodes.stabiliser_node import SPECS, make_law
+    model = WhippleBicycle()
+    values = {s.name: s.default for s in SPECS} | model.parameter_values
+    with pytest.raises(GainError, match='lqr'):
+        make_law(model, values | {'law': 'full'})
+    assert make_law(model, values | {'law': 'off'}) is None
+
+
+@pytest.fixture(scope='module')
+def balanced():
+    """Two bicycles at 0.1 rad of roll, 2 and 8 m/s, each in lock-step with a stabiliser
+    from config/stabiliser_bicycle.yaml (started first, so that it answers the first
+    stamp)."""
+    processes = []
+    for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
+        processes.append(NodeProcess('stabiliser', '--params-file',
+                                     str(REPO / 'config/stabiliser_bicycle.yaml'),
+                                     '-r', f'__ns:={ns}'))
+    yield processes
+    codes = [p.stop() for p in processes]
+    assert all(code == 0 for code in codes), [p.output()[-2000:] for p in processes]
+
+
+def test_the_stabiliser_holds_the_bicycle_in_lock_step_over_topics(balanced, probe):
+    """In lock-step over topics (each measurement answered before the next step): the
+    roll from 0.1 rad is below 1e-3 rad after 6 s at 2 and at 8 m/s."""
+    runs = {}
+    for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
+        probe.wait_for(lambda: probe.node.count_subscribers(f'{ns}/joint_states') > 0, 30.0,
+                       f'the stabiliser of {ns}')
+        runs[ns] = probe.record(JointState, f'{ns}/joint_states')
+        x0 = upright(WhippleBicycle(), speed, roll=0.1).tolist()
+        balanced.append(NodeProcess('bicycle_sim', '--params-file',
+                                    str(REPO / 'config/bicycle_sim.yaml'), '-r', f'__ns:={ns}',
+                                    '-p', 'lockstep:=true', '-p', 'real_time_factor:=2.0',
+                                    '-p', f'initial_state:={x0}'))
+    for ns, joints in runs.items():
+        probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= 8.0, 120.0,
+                       f'8 s of {ns}', progress=lambda: len(joints))
+        roll = np.array([j.position[3] for j in joints])
+        times = np.array([stamp_seconds(j) for j in joints])
+        steer_torque = max(abs(j.effort[0]) for j in joints)
+        late = np.max(np.abs(roll[times > 6.0]))
+        print(f'{ns}: |roll| after 6 s below {late:.1e} rad, largest steer torque '
+              f'{steer_torque:.2f} N m')
+        assert late < 1e-3 and steer_torque > 0.1
