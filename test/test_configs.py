@@ -55,14 +55,17 @@ def test_controller_configs_name_declared_parameters(executable):
 
 @pytest.mark.parametrize('executable, file', [('gait_planner', 'gait_planner'),
                                              ('stabiliser', 'stabiliser'),
-                                             ('stabiliser', 'stabiliser_unicycle')])
+                                             ('stabiliser', 'stabiliser_unicycle'),
+                                             ('stabiliser', 'stabiliser_bicycle')])
 def test_controller_configs_hold_no_copy_of_the_plant(executable, file):
     """The plant is written once, in the simulator's config: the controllers read it from
     the simulator node (plant_source: node)."""
     from nh_sim.models import CartPendulum, UnicycleRotor
+    from nh_sim.models.bicycle import WhippleBicycle
     from nh_sim.nodes.gait_planner_node import PLANT_SPECS
     values = shipped_parameters(executable, file)
-    plant = {p.name for model in (CartPendulum, UnicycleRotor) for p in model.parameters} | {
+    plant = {p.name for model in (CartPendulum, UnicycleRotor, WhippleBicycle)
+             for p in model.parameters} | {
         s.name for s in PLANT_SPECS}
     assert not set(values) & plant and values['plant_source'] == 'node', set(values) & plant
 
