@@ -63,6 +63,24 @@ def test_the_unicycle_within_its_margin_is_held_and_past_it_falls(name):
     assert delayed_run(model, law, start, 0, periods + 2, period) > 0.02
 
 
+def test_the_bicycle_within_its_margin_is_held_and_past_it_falls():
+    """The same for the Whipple bicycle's scheduled LQR at 50 Hz, upright at 2 m/s (weave
+    unstable there), from a roll of 0.02 rad: its loop (roll, steer, their rates) leaves
+    position, yaw and the wheels alone."""
+    from nh_sim.models.bicycle import WhippleBicycle
+    model, period = WhippleBicycle(), 0.02
+    values = DEFAULTS | model.parameter_values | {'system': 'bicycle', 'law': 'lqr',
+                                                  'bicycle_speed': 2.0}
+    law = make_law(model, values)
+    state, coordinates = EQUILIBRIA['bicycle']
+    margin = law_delay_margin(model, law, state(values), coordinates, period)
+    periods = round(margin / period)
+    assert 1 <= periods < 64, margin
+    start = state(values) + np.eye(11)[3] * 0.02
+    assert delayed_run(model, law, start, 3, periods - 1, period) < 0.02
+    assert delayed_run(model, law, start, 3, periods + 2, period) > 0.02
+
+
 def test_a_marginally_stable_law_has_no_margin_and_neutral_directions_do_not_count():
     kinetic = make_law(CartPendulum(), DEFAULTS | {'law': 'kinetic'})
     assert law_delay_margin(CartPendulum(), kinetic, np.zeros(4), (0, 1, 2, 3), PERIOD) is None
@@ -87,9 +105,10 @@ def test_each_system_s_law_holds_its_equilibrium_there(system):
     its coordinates vanish there and so does the law's answer (every law that acts)."""
     model = SYSTEMS[system]()
     state, coordinates = EQUILIBRIA[system]
-    x = state(DEFAULTS)
+    values = DEFAULTS | model.parameter_values | {'system': system}
+    x = state(values)
     rates = np.array(model.rates(list(x), [0.0] * len(model.input_names)))
     assert np.abs(rates[list(coordinates)]).max() < 1e-12
-    for name in ('kinetic', 'full', 'lqr'):
-        law = make_law(model, DEFAULTS | {'system': system, 'law': name})
+    for name in ('lqr',) if system == 'bicycle' else ('kinetic', 'full', 'lqr'):
+        law = make_law(model, values | {'law': name})
         assert np.abs(np.atleast_1d(law(x))).max() < 1e-12, name

@@ -42,6 +42,11 @@ doc/figures/bicycle_eigenvalues.png    the benchmark bicycle (Meijaard et al. 20
                                        linearisation, generated from the four-body declaration,
                                        against the speed; self-stable between the weave and
                                        capsize speeds
+doc/figures/bicycle_ride.png           the nonlinear benchmark bicycle (bicycle_sim's model) pushed
+                                       sideways (roll rate 0.5 rad/s) at 5 m/s rides on upright on
+                                       a new heading; at 3 m/s it weaves and falls, held there by
+                                       the stabiliser's steer torque; roll, steer and the rear
+                                       contact's path
 """
 
 from __future__ import annotations
@@ -59,6 +64,7 @@ from nh_sim.control.tracking import PLANTS, drive_to_goal
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            KnifeEdge, RollerRacer, SatelliteRotor, TodaLattice, UnicycleRotor,
                            VakonomicKnifeEdge)
+from nh_sim.models.bicycle import WhippleBicycle
 from nh_sim.models.bicycle_linear import LinearBicycle
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
@@ -434,10 +440,41 @@ def bicycle_figure(plt, out: Path) -> None:
     saved(plt, figure, out / 'bicycle_eigenvalues.png')
 
 
+def bicycle_ride_figure(plt, out: Path) -> None:
+    bicycle = WhippleBicycle()
+    law = make_law(bicycle, stabiliser_defaults('bicycle', 'lqr') | bicycle.parameter_values)
+    figure, (roll_axes, steer_axes, path_axes) = plt.subplots(1, 3, figsize=(15, 4.5))
+    for speed, controlled, style in ((5.0, False, 'tab:green'), (3.0, False, 'tab:red'),
+                                     (3.0, True, 'tab:blue')):
+        x0 = np.zeros(len(bicycle.state_names))
+        x0[8], x0[10] = 0.5, speed / bicycle.rear_wheel_radius  # a push: roll rate 0.5 rad/s
+        sim = Simulation(bicycle, 'dynamic', 0.02, x0, 'dopri5', (1e-9, 1e-9))
+        times, states = [0.0], [sim.state]
+        while sim.time < 10.0 - 1e-9 and sim.fault is None:
+            if controlled:
+                sim.command = law(sim.state)
+            sim.step()
+            times.append(sim.time)
+            states.append(sim.state)
+        states = np.array(states)
+        label = f'{speed:g} m/s' + (', stabiliser (lqr)' if controlled else ', free') + (
+            f': {sim.fault.split(":")[0]} at {sim.time:.1f} s' if sim.fault else '')
+        roll_axes.plot(times, states[:, 3], color=style, label=label)
+        steer_axes.plot(times, states[:, 5], color=style, label=label)
+        path_axes.plot(states[:, 0], -states[:, 1], color=style, label=label)
+    labelled(roll_axes, 't (s)', 'roll (rad)', 'Whipple bicycle pushed sideways', legend=True)
+    steer_axes.set_ylim(-0.6, 0.6)  # falling, the free front frame spins round (-7 rad)
+    labelled(steer_axes, 't (s)', 'steer (rad)', 'Steer')
+    path_axes.set_aspect('equal')
+    labelled(path_axes, 'x (m)', 'y (m, left)', 'Rear contact path')
+    saved(plt, figure, out / 'bicycle_ride.png')
+
+
 FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure, cart_pendulum_figure,
            satellite_figure, unicycle_rotor_figure, falling_disk_figure, knife_edge_figure,
            toda_figure, manakov_figure, effort_planner_figure, gait_planner_figure,
-           rattleback_figure, heisenberg_figure, ball_figure, bicycle_figure]
+           rattleback_figure, heisenberg_figure, ball_figure, bicycle_figure,
+           bicycle_ride_figure]
 
 
 def main(argv=None) -> int:
