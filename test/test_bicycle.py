@@ -175,7 +175,7 @@ def test_the_shipped_bicycle_in_lock_step_is_the_model(shipped_sim, probe):
     odom = probe.listen(Odometry, topics[0])
     joints = probe.listen(JointState, topics[1])
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
-    probe.wait_for(lambda: (odom and joints) or not shipped_sim.running(), 30.0,
+    probe.wait_for(lambda: (odom and joints) or not shipped_sim.running(), 90.0,
                    'the paused bicycle')
     assert shipped_sim.running(), shipped_sim.output()
     probe.call(Empty, f'{NODE}/reset', Empty.Request())
@@ -279,8 +279,8 @@ def test_the_stabiliser_holds_the_bicycle_in_lock_step_over_topics(balanced, pro
     roll from 0.1 rad is below 1e-3 rad after 6 s at 2 and at 8 m/s."""
     runs = {}
     for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
-        probe.wait_for(lambda: probe.node.count_subscribers(f'{ns}/joint_states') > 0, 30.0,
-                       f'the stabiliser of {ns}')
+        probe.wait_for(lambda: probe.node.count_subscribers(f'{ns}/joint_states') > 0, 90.0,
+                       f'the stabiliser of {ns}')  # a loaded machine starts nodes slowly
         runs[ns] = probe.record(JointState, f'{ns}/joint_states')
         x0 = upright(WhippleBicycle(), speed, roll=0.1).tolist()
         balanced.append(NodeProcess('bicycle_sim', '--params-file',

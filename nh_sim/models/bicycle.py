@@ -49,6 +49,7 @@ FALL_ROLL = 1.2  # rad: the rear frame rolled this far is on the ground (a fall)
 
 
 def fall(roll: float) -> str | None:
+    """The fault of a bicycle at roll φ: on the ground (|φ| ≥ ``FALL_ROLL``), or None."""
     if abs(roll) >= FALL_ROLL:
         return f'fell over: roll {roll:.3f} rad (|roll| >= {FALL_ROLL})'
     return None
@@ -70,7 +71,6 @@ class WhippleBicycle(Model):
         object.__setattr__(self, '_pitch', PitchSolver(**bound))
         for name in ('constraint_matrix', 'dynamics', 'input_matrix', 'energy', 'drawing'):
             object.__setattr__(self, f'_{name}', getattr(_generated, name)(**bound))
-        object.__setattr__(self, '_inputs', np.array(self._input_matrix((0.0,) * 8)).T)
 
     @classmethod
     def consistency_problem(cls, values):
@@ -116,7 +116,8 @@ class WhippleBicycle(Model):
         system[:8, :8] = mass
         system[:8, 8:] = -c.T
         system[8:, :8] = c
-        right = np.concatenate([self._inputs @ np.asarray(u, dtype=float) - force,
+        inputs = np.array(self._input_matrix(q)).T  # Q u = Σ u_i ∂w_i/∂q'
+        right = np.concatenate([inputs @ np.asarray(u, dtype=float) - force,
                                 -np.asarray(drift)])
         q_ddot = np.linalg.solve(system, right)[:8]
         return (*q_dot.tolist(), *q_ddot[list(INDEPENDENT)].tolist())
@@ -186,8 +187,8 @@ class WhippleBicycle(Model):
         # the rear contact's velocity (x', y', 0) in the rear frame's axes
         vx, vy = q_dot[0], q_dot[1]
         cy, sy = math.cos(yaw), math.sin(yaw)
-        heading, lateral = cy * vx + sy * vy, -sy * vx + cy * vy  # in the leaned axes: ...
-        lx, ly, lz = heading, cr * lateral, -sr * lateral
+        heading, lateral = cy * vx + sy * vy, -sy * vx + cy * vy  # after the yaw
+        lx, ly, lz = heading, cr * lateral, -sr * lateral  # in the leaned axes
         bx, by, bz = cp * lx - sp * lz, ly, sp * lx + cp * lz
         joints = (q[5], q[6], q[7], roll, pitch)
         rates = (q_dot[5], q_dot[6], q_dot[7], roll_dot, pitch_dot)
