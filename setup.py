@@ -7,12 +7,13 @@ executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim
                'cart_pendulum_sim', 'satellite_sim', 'fleet_sim', 'planner', 'stabiliser',
                'recorder', 'falling_disk_sim', 'knife_edge_sim', 'declared_sim',
                'toda_sim', 'rigid_body_sim', 'rattleback_sim', 'gait_planner',
-               'heisenberg_sim', 'ball_sim']
+               'heisenberg_sim', 'ball_sim', 'bicycle_sim']
 record = ['mcap', 'mcap-ros2-support']  # MCAP files with the ROS 2 profile (recorder)
 declared = ['sympy']  # declared_sim derives a system file's equations at run time
 # the Sphinx site in doc/ (./dev docs; built by the test suite too, so part of `test`): the
 # theme rosdoc2 uses, MathJax bundled (the site renders its math without a network)
 docs = ['sphinx', 'myst-parser', 'sphinx-rtd-theme', 'sphinx-mathjax-offline', *declared]
+peers = ['bicycleparameters']  # the Whipple bicycle's own linear model, a test oracle
 
 setup(
     name=package_name,
@@ -33,7 +34,7 @@ setup(
         'docs': docs,
         # pytest-xdist: two workers (pytest.ini); pytest-randomly: random order, seed printed
         'test': ['hypothesis', 'pytest', 'pytest-xdist', 'pytest-randomly', *declared,
-                 'colcon-common-extensions', *record, *docs],
+                 'colcon-common-extensions', *record, *docs, *peers],
         'plot': ['matplotlib'],
     },
     zip_safe=True,

@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 
 from nh_sim.mechanics.attitude import Attitude, AttitudeDeclaration
+from nh_sim.mechanics.bodies import (GROUND, ORIGIN, BodiesDeclaration, Body, Frame, Point,
+                                     Steady, Wheel)
 from nh_sim.mechanics.declaration import Declaration, Parameter
 
 _DISK_MASS, _DISK_RADIUS = 1.0, 0.1
@@ -374,3 +376,107 @@ def toda(particles: int) -> Declaration:
 TODA = tuple(toda(n) for n in TODA_SIZES)
 
 ALL += (RIGID_BODY, *TODA)
+
+# The Whipple bicycle of Meijaard, Papadopoulos, Ruina & Schwab (2007), "Linearized
+# dynamics equations for the balance and steer of a bicycle: a benchmark and review",
+# Proc. R. Soc. A 463, 1955–1982: four rigid bodies, the parameters of their Table 1
+# (the benchmark bicycle as defaults) and their axes: x forward, y to the right, z down;
+# the positions are those of the upright reference configuration, from the rear contact.
+
+
+def _bicycle_parameter(name, symbol, default, meaning, unit='m', low=-1e3, high=1e3):
+    return Parameter(name, symbol, default, low, high, unit, meaning)
+
+
+def _wheel(which, letter, radius, mass, inertia):
+    """A wheel's radius r, mass m and moments (about a diameter, about its axle)."""
+    return (
+        _bicycle_parameter(f'{which}_wheel_radius', f'r{letter}', radius,
+                           f'{which} wheel radius'),
+        Parameter(f'{which}_wheel_mass', f'm{letter}', mass, -1e6, 1e6, 'kg',
+                  f'{which} wheel mass', ' (a mass that is not positive is refused)'),
+        *(Parameter(f'{which}_wheel_inertia_{axes}', f'I{letter}{axes}', value, -1e6, 1e6,
+                    'kg m^2', f'{which} wheel moment of inertia about {what}')
+          for axes, value, what in zip(('xx', 'yy'), inertia, ('a diameter', 'its axle'))))
+
+
+def _frame(which, letter, what, com, mass, inertia):
+    """A frame's mass centre (x, z), mass and inertia (xx, yy, zz, xz) about its mass
+    centre, the products as the inertia matrix's entries."""
+    return (
+        *(_bicycle_parameter(f'{which}_frame_com_{axis}', f'{axis}{letter}', value,
+                             f'{what} mass centre, {where}')
+          for axis, value, where in zip('xz', com, ('ahead of the rear contact',
+                                                     'below the ground (negative: above)'))),
+        Parameter(f'{which}_frame_mass', f'm{letter}', mass, -1e6, 1e6, 'kg',
+                  f'{what} mass', ' (a mass that is not positive is refused)'),
+        *(Parameter(f'{which}_frame_inertia_{axes}', f'I{letter}{axes}', value, -1e6, 1e6,
+                    'kg m^2', f'{what} inertia about its mass centre',
+                    ' (an inertia that is not one of a body is refused)')
+          for axes, value in zip(('xx', 'yy', 'zz', 'xz'), inertia)))
+
+
+WHIPPLE_BICYCLE = BodiesDeclaration(
+    name='whipple_bicycle',
+    title='The Whipple bicycle (Meijaard, Papadopoulos, Ruina & Schwab 2007): four bodies, '
+          'knife-edge wheels rolling without slip',
+    # the rear contact (x, y); the rear frame's yaw ψ, roll φ, pitch θ; the steer δ about
+    # the steer axis; the wheels' rotations relative to the frames they turn in, positive
+    # rolling forwards (the paper's θR, θF negated: they turn about −y, y pointing right)
+    coordinates=('x', 'y', 'yaw', 'roll', 'pitch', 'steer', 'rear_wheel', 'front_wheel'),
+    parameters=(
+        _bicycle_parameter('wheelbase', 'w', 1.02, 'wheelbase'),
+        _bicycle_parameter('trail', 'c', 0.08, 'trail: the steer axis meets the ground c '
+                           'ahead of the front contact'),
+        _bicycle_parameter('steer_axis_tilt', 'lam', math.pi / 10, 'λ, steer axis tilt from '
+                           'the vertical, its top backwards', unit='rad', low=-0.5 * math.pi,
+                           high=0.5 * math.pi),
+        _bicycle_parameter('gravity', 'g', 9.81, 'gravitational acceleration', 'm/s^2',
+                           low=0.0),
+        *_wheel('rear', 'R', 0.3, 2.0, (0.0603, 0.12)),
+        *_frame('rear', 'B', 'rear frame and rider', (0.3, -0.9), 85.0, (9.2, 11.0, 2.8, 2.4)),
+        *_frame('front', 'H', 'front frame (fork and handlebar)', (0.9, -0.7), 4.0,
+                (0.05892, 0.06, 0.00708, -0.00756)),
+        *_wheel('front', 'F', 0.35, 3.0, (0.1405, 0.28)),
+    ),
+    frames=(
+        Frame('leaned', GROUND, (('z', 'yaw'), ('x', 'roll'))),
+        Frame('rear_frame', 'leaned', (('y', 'pitch'),)),
+        Frame('rear_wheel', 'rear_frame', (('y', '-rear_wheel'),)),
+        # about the steer axis, down and forwards: at δ = 0 the front frame is the rear's
+        Frame('front_frame', 'rear_frame', ((('sin(lam)', '0', 'cos(lam)'), 'steer'),)),
+        Frame('front_wheel', 'front_frame', (('y', '-front_wheel'),)),
+    ),
+    points=(
+        Point('rear_contact', ORIGIN, ('x', 'y', '0'), GROUND),
+        Point('rear_centre', 'rear_contact', ('0', '0', '-rR'), 'leaned'),
+        Point('rear_frame_com', 'rear_centre', ('xB', '0', 'zB + rR'), 'rear_frame'),
+        # where the steer axis meets the ground in the reference configuration
+        Point('steer_axis', 'rear_centre', ('w + c', '0', 'rR'), 'rear_frame'),
+        Point('front_centre', 'steer_axis', ('-c', '0', '-rF'), 'front_frame'),
+        Point('front_frame_com', 'steer_axis', ('xH - w - c', '0', 'zH'), 'front_frame'),
+    ),
+    bodies=(
+        Body('rear_wheel', 'rear_wheel', 'rear_centre', 'mR',
+             ('IRxx', 'IRyy', 'IRxx', '0', '0', '0'), inertia_frame='rear_frame'),
+        Body('rear_frame', 'rear_frame', 'rear_frame_com', 'mB',
+             ('IBxx', 'IByy', 'IBzz', '0', '0', 'IBxz')),
+        Body('front_frame', 'front_frame', 'front_frame_com', 'mH',
+             ('IHxx', 'IHyy', 'IHzz', '0', '0', 'IHxz')),
+        Body('front_wheel', 'front_wheel', 'front_centre', 'mF',
+             ('IFxx', 'IFyy', 'IFxx', '0', '0', '0'), inertia_frame='front_frame'),
+    ),
+    gravity=('0', '0', 'g'),
+    wheels=(Wheel('rear_wheel', 'rear_centre', 'y', 'rR'),
+            Wheel('front_wheel', 'front_centre', 'y', 'rF', dependent='pitch')),
+    speeds=(('roll_rate', 'roll_dot'), ('steer_rate', 'steer_dot'),
+            ('rear_wheel_rate', 'rear_wheel_dot')),
+    # the paper's f = (Tφ, Tδ): a lean torque on the rear frame about the roll axis, the
+    # steer torque between the frames; and the pedalling torque on the rear wheel
+    inputs=(('lean', 'roll_dot'), ('steer', 'steer_dot'), ('pedal', 'rear_wheel_dot')),
+    # upright straight running at the forward speed v = rR θR' (§2 of the paper: −θR' rR)
+    steady=(Steady('upright', 'v', (('rear_wheel', 'v/rR'),), ('roll', 'steer')),),
+)
+
+# The declarations of bodies (their steady motions' linearisations are generated)
+BODIES = (WHIPPLE_BICYCLE,)
