@@ -12,6 +12,8 @@ record = ['mcap', 'mcap-ros2-support']  # MCAP files with the ROS 2 profile (rec
 declared = ['sympy']  # declared_sim derives a system file's equations at run time
 # the Sphinx site in doc/ (./dev docs; built by the test suite too, so part of `test`)
 docs = ['sphinx', 'myst-parser', *declared]
+# the equations and integrators compiled to machine code (nh_sim.compiled; optional)
+fast = ['numba']
 
 setup(
     name=package_name,
@@ -30,9 +32,10 @@ setup(
         'record': record,
         'declared': declared,
         'docs': docs,
+        'fast': fast,
         # pytest-xdist: two workers (pytest.ini); pytest-randomly: random order, seed printed
         'test': ['hypothesis', 'pytest', 'pytest-xdist', 'pytest-randomly', *declared,
-                 'colcon-common-extensions', *record, *docs],
+                 'colcon-common-extensions', *record, *docs, *fast],
         'plot': ['matplotlib'],
     },
     zip_safe=True,

@@ -51,6 +51,11 @@ class FleetSimulation:
         self.faults[i] = None
         self._frozen[i] = False
 
+    def advance(self, n: int) -> None:
+        """``n`` calls of :meth:`step` (as :meth:`nh_sim.simulation.Simulation.advance`)."""
+        for _ in range(n):
+            self.step()
+
     def step(self) -> None:
         """One RK4 step of every vehicle (faulted ones stay frozen)."""
         field = self.model.vector_field(self.mode)  # the model may have been swapped

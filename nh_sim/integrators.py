@@ -8,6 +8,8 @@ from typing import Callable
 
 import numpy as np
 
+from nh_sim.compiled import compilable
+
 VectorField = Callable[[float, np.ndarray, np.ndarray], np.ndarray]
 
 
@@ -19,6 +21,22 @@ def rk4_step(f: VectorField, t: float, x: np.ndarray, u: np.ndarray, dt: float) 
     k3 = f(t + half, x + half * k2, u)
     k4 = f(t + dt, x + dt * k3, u)
     return x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def fixed_steps(step):
+    """advance(k, dt, x, u, n) -> (state, done): up to n steps of ``step`` (step(t, x, u)
+    on tuples, a generated fused RK4 step) from mode time k·dt, u held, as n calls of
+    it would take them; it stops before the first step that ends non-finite (done < n:
+    the caller takes that step itself, for the fault it reports). Compiled with the step
+    (:func:`nh_sim.compiled.compiled`): a publish period is then one call."""
+    def advance(k, dt, x, u, n):
+        for i in range(n):
+            new = step((k + i) * dt, x, u)
+            if not math.isfinite(sum(new)):
+                return x, i
+            x = new
+        return x, n
+    return compilable(advance)
 
 
 def rk4_step_floats(f, t: float, x: list, u, dt: float) -> list:
@@ -168,7 +186,7 @@ def initial_step(f, t, x, u, k1, rtol, atol, order=DOPRI5_ERROR_ORDER) -> float:
     size = math.sqrt(sum((v / s)**2 for v, s in zip(x, scale)) / len(x))
     rate = math.sqrt(sum((v / s)**2 for v, s in zip(k1, scale)) / len(x))
     h0 = 1e-6 if size < 1e-5 or rate < 1e-5 else 0.01 * size / rate
-    k2 = f(t + h0, [v + h0 * r for v, r in zip(x, k1)], u)
+    k2 = f(t + h0, tuple(v + h0 * r for v, r in zip(x, k1)), u)
     curvature = math.sqrt(sum(((b - a) / s)**2 for a, b, s in zip(k1, k2, scale))
                           / len(x)) / h0
     largest = max(rate, curvature)
@@ -183,13 +201,16 @@ class ErrorControl:
     publish instant, where the held input u may change): the rest of an interval is split
     into equal steps no longer than the proposed one, and a step shortened so is not
     taken as the next proposal, which carries over from interval to interval.
-    Everything is a function of the states and inputs only, so runs repeat bitwise."""
+    Everything is a function of the states and inputs only, so runs repeat bitwise.
+    ``cover`` is the loop over the steps, :func:`controlled_steps` of ``pair`` (given:
+    compiled with a compiled pair, :class:`nh_sim.simulation.Simulation`)."""
 
     def __init__(self, field, pair, rtol: float, atol: float,
-                 order: int = DOPRI5_ERROR_ORDER) -> None:
+                 order: int = DOPRI5_ERROR_ORDER, cover=None) -> None:
         self._field, self._pair = field, pair
         self.rtol, self.atol = rtol, atol
         self.order = order  # of the pair's error estimate: h ∝ err^(-1/(order+1))
+        self._cover = cover if cover is not None else controlled_steps(pair, order)
         self.restart()
 
     def restart(self) -> None:
@@ -198,46 +219,87 @@ class ErrorControl:
         self._last = (None, None, None)  # (state, input, its rate): FSAL across intervals
         self.accepted = self.rejected = 0
 
-    def advance(self, t: float, x: list, u: list, duration: float, after_step=None) -> list:
+    def carry_on(self, other: 'ErrorControl') -> None:
+        """Go on from where ``other`` stands (its step size and stored rate): the same
+        control of the same steps, compiled and interpreted (nh_sim.simulation)."""
+        self._h, self._last = other._h, other._last
+
+    def advance(self, t: float, x: tuple, u: tuple, duration: float,
+                after_step=None) -> tuple:
         """The state at t + duration; ``after_step(t, x)`` (the model's ``constrain``)
-        may change each accepted state (a rate is reused only if it returns x itself)."""
+        may change each accepted state (a rate is reused only if it returns x itself).
+        Without ``after_step`` the whole interval is one call of the loop (compiled with
+        the pair: :func:`controlled_steps`)."""
         state, held, rate = self._last
         k1 = rate if state is x and held == u else self._field(t, x, u)
         if self._h is None:
             self._h = initial_step(self._field, t, x, u, k1, self.rtol, self.atol,
                                    self.order)
-        done, h, exponent = 0.0, self._h, -1.0 / (self.order + 1)
-        after_rejection, tries = False, 0
+        h, done, tries = self._h, 0.0, 0
+        while True:
+            x, k1, h, done, tries, accepted, rejected, outcome, step, err = self._cover(
+                t, x, u, duration, h, k1, done, tries, after_step is not None)
+            self.accepted += accepted
+            self.rejected += rejected
+            if outcome == TOO_MANY_STEPS:
+                raise ArithmeticError(f'the tolerance takes more than {MAX_STEPS} steps in '
+                                      f'{duration:g} s (step {step:.1e} s)')
+            if outcome == UNDERFLOW:
+                raise ArithmeticError(f'the step size {step:.1e} s underflows at the '
+                                      f'error norm {err:.3g}')
+            if after_step is not None:
+                kept = after_step(t + done, x)
+                if kept is not x:
+                    k1, x = self._field(t + done, kept, u), kept
+            if outcome == LANDED:
+                self._h = h
+                self._last = (x, tuple(u), k1)
+                return x
+
+
+LANDED, STEPPED, TOO_MANY_STEPS, UNDERFLOW = range(4)  # how a call of cover ends
+
+
+def controlled_steps(pair, order: int):
+    """cover(t, x, u, duration, h, k1, done, tries, one) -> (x, k1, h, done, tries,
+    accepted, rejected, outcome, step, err): the steps of :class:`ErrorControl` over the
+    interval [t, t + duration], from ``done`` into it with the proposal h and the rate
+    k1 at x, to its end (outcome LANDED) or, if ``one``, to the end of the next accepted
+    step (STEPPED: the caller's ``after_step`` acts there); TOO_MANY_STEPS or UNDERFLOW
+    at a fault (the last step and error norm tell it). Plain floats and tuples, so
+    numba compiles it with a compiled ``pair`` (:mod:`nh_sim.compiled`): an interval
+    is then one call of machine code."""
+    exponent = -1.0 / (order + 1)
+
+    def cover(t, x, u, duration, h, k1, done, tries, one):
+        after_rejection, accepted, rejected = False, 0, 0
         while True:
             remaining = duration - done
             count = math.ceil(remaining * (1.0 - LANDING_SLACK) / h)  # steps of h still needed
             landing = count <= 1
             step = remaining if landing else remaining / count  # equal steps to the end
-            new, k7, err = self._pair(t + done, x, u, step, k1)
+            new, k7, err = pair(t + done, x, u, step, k1)
             tries += 1
             if tries > MAX_STEPS:
-                raise ArithmeticError(f'the tolerance takes more than {MAX_STEPS} steps in '
-                                      f'{duration:g} s (step {step:.1e} s)')
+                return x, k1, h, done, tries, accepted, rejected, TOO_MANY_STEPS, step, err
             if not err <= 1.0:  # rejected (a NaN too: shrink; if that fails, a fault)
                 if step <= MIN_STEP * max(1.0, duration):
-                    raise ArithmeticError(f'the step size {step:.1e} s underflows at the '
-                                          f'error norm {err:.3g}')
+                    return x, k1, h, done, tries, accepted, rejected, UNDERFLOW, step, err
                 h = step * (max(MIN_FACTOR, SAFETY * err**exponent) if math.isfinite(err)
                             else MIN_FACTOR)
-                self.rejected += 1
+                rejected += 1
                 after_rejection = True
                 continue
-            self.accepted += 1
+            accepted += 1
             growth = 1.0 if after_rejection else MAX_FACTOR  # no growth right after a rejection
             factor = growth if err == 0.0 else min(growth, SAFETY * err**exponent)
             after_rejection = False
             # a step shortened to land keeps the proposal unless its error asks for less
             h = step * factor if factor < 1.0 else max(h, step * factor)
             done = duration if landing else done + step
-            kept = new if after_step is None else after_step(t + done, new)
-            k1 = k7 if kept is new else self._field(t + done, kept, u)
-            x = kept
-            if landing:
-                self._h = h
-                self._last = (x, list(u), k1)
-                return x
+            x, k1 = new, k7
+            if landing or one:
+                return (x, k1, h, done, tries, accepted, rejected,
+                        LANDED if landing else STEPPED, step, err)
+
+    return compilable(cover)

@@ -12,8 +12,10 @@ import math
 
 import numpy as np
 
+from nh_sim.compiled import compiled
 from nh_sim.discrete_mechanics import LagrangianForm
-from nh_sim.integrators import DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl, tolerance_problem
+from nh_sim.integrators import (DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl,
+                                controlled_steps, fixed_steps, tolerance_problem)
 from nh_sim.models.base import Model
 
 ERROR_CONTROLLED = tuple(ERROR_ORDERS)  # dopri5, dop853: dt is the interval they land on
@@ -24,6 +26,16 @@ def step_of(integrator: str, dt: float, publish_rate: float) -> float:
     """The ``dt`` of the :class:`Simulation` a simulator node runs: its ``dt`` parameter
     for the fixed-step integrators, the publish period for an error-controlled one."""
     return 1.0 / publish_rate if integrator in ERROR_CONTROLLED else dt
+
+
+def steps_freely(model: Model, mode: str) -> bool:
+    """Whether nothing acts on ``model``'s state between two steps of ``mode``: its
+    ``constrain`` and ``fault`` are the base model's, which leave a dynamic state alone
+    (the sleigh, the disks, the knife edge, the cart–pendulum, the Toda lattice; not the
+    attitude models' projections, the falls, the roller racer's joint stop or any
+    kinematic mode)."""
+    return mode == 'dynamic' and type(model).constrain is Model.constrain \
+        and type(model).fault is Model.fault
 
 
 class Simulation:
@@ -53,6 +65,7 @@ class Simulation:
             raise ValueError(f'tolerance {reason}')
         self.tolerance = tuple(float(v) for v in tolerance)
         self.steps = 0
+        self._compiling = False
         self.model = model
         self.command = np.zeros(len(model.command_names(mode)))
         self.reset(model.default_state() if initial_state is None else initial_state)
@@ -76,19 +89,71 @@ class Simulation:
         """Swap in a model with new parameters; the state is kept (as the model's
         ``carried_state`` says)."""
         if hasattr(self, '_values'):
-            self._values = [float(v) for v in model.carried_state(self._model, self._values)]
+            self._values = tuple(float(v) for v in model.carried_state(self._model, self._values))
         self._model = model
-        if self.integrator in ERROR_CONTROLLED:
-            rtol, atol = self.tolerance
-            self._control = ErrorControl(
-                model.rate_field(self.mode), model.pair(self.mode, rtol, atol, self.integrator),
-                rtol, atol, ERROR_ORDERS[self.integrator])
-        else:
-            self._step = model.stepper(self.mode, self.dt)
+        self._build_steppers()
         if self.integrator == 'dla':
             self._dla = model.discrete_integrator(self.dt)
             if hasattr(self, 'state'):
                 self._momentum_state = self._dla.start(self.state)
+
+    def _build_steppers(self) -> None:
+        """The model's stepper (or error control) of the mode, compiled if asked."""
+        model = self._model
+        machine = compiled if self._compiling else (lambda function: function)
+        if self.integrator in ERROR_CONTROLLED:
+            rtol, atol = self.tolerance
+            field, pair = model.rate_field(self.mode), model.pair(self.mode, rtol, atol,
+                                                                  self.integrator)
+            order = ERROR_ORDERS[self.integrator]
+            fast = machine(pair)
+            self._control = self._stepper = ErrorControl(
+                field, fast, rtol, atol, order,
+                cover=compiled(controlled_steps(fast, order)) if fast is not pair else None)
+            # the same steps interpreted: where the compiled ones end in a fault, they name it
+            self._fallback = None if fast is pair else ErrorControl(field, pair, rtol, atol,
+                                                                    order)
+            # the model's constrain after each accepted step, where it may act
+            self._after_step = None if steps_freely(model, self.mode) else self._constrained
+            self._steps = None
+        else:
+            step = model.stepper(self.mode, self.dt)
+            self._stepper = step if self.integrator == 'dla' else machine(step)  # (unused)
+            self._fallback = None if self._stepper is step else step
+            # n steps in one call where nothing acts between them (no constrain, no fault)
+            self._steps = machine(fixed_steps(self._stepper)) if self.integrator == 'rk4' \
+                and steps_freely(model, self.mode) else None
+        if self._compiling and hasattr(self, '_values'):
+            self._warm_up()
+
+    def compile(self) -> 'Simulation':
+        """Step by machine code from now on where the model's steps are compilable and
+        compiling is on (:mod:`nh_sim.compiled`): the same trajectory as interpreted (the
+        same arithmetic). They compile now, by a call on the current state whose result
+        is dropped (0.2–5 s, doc/building.md), and again for every new model
+        (parameters)."""
+        if not self._compiling:
+            self._compiling = True
+            previous = getattr(self, '_control', None)
+            self._build_steppers()
+            if previous is not None:  # the step size and stored rate go on
+                self._control.carry_on(previous)
+        return self
+
+    def _warm_up(self) -> None:
+        """Compile the steps by a call on the current state, its result dropped."""
+        x, u, t = self._values, self._inputs, self.mode_time
+        try:
+            if self.integrator in ERROR_CONTROLLED:
+                control = self._control
+                control._cover(t, x, u, self.dt, self.dt, control._field(t, x, u), 0.0, 0,
+                               self._after_step is not None)
+            elif self._steps is not None:
+                self._steps(0, self.dt, x, u, 0)
+            else:
+                self._stepper(t, x, u)
+        except (ArithmeticError, ValueError):  # compiled all the same; a step will say
+            pass
 
     @property
     def time(self) -> float:
@@ -112,7 +177,7 @@ class Simulation:
         except ArithmeticError as error:
             raise ValueError(f'{type(error).__name__} ({error}) from this state') from None
         self._reset_step = self.steps
-        self._values, self.fault = np.asarray(constrained, dtype=float).tolist(), fault
+        self._values, self.fault = tuple(np.asarray(constrained, dtype=float).tolist()), fault
         if self.integrator in ERROR_CONTROLLED:
             self._control.restart()
         if self.integrator == 'dla':
@@ -129,39 +194,73 @@ class Simulation:
         A step whose arithmetic overflows or leaves the domain of a function
         (``OverflowError``, ``ValueError`` from ``math``, ...) or ends non-finite is
         a fault, exactly like a fall: the state stays at the last good one and
-        :meth:`reset` clears it. The state is held as a list of floats between steps:
-        the generated steppers work on plain floats, and the models' ``constrain`` and
-        ``fault`` read any sequence (bench/stepping.py measures the bookkeeping)."""
+        :meth:`reset` clears it. A compiled step (:mod:`nh_sim.compiled`) that ends so is
+        taken again interpreted, whose fault (or state) counts. The state is held as a
+        tuple of floats between steps: the generated steppers work on plain floats (and
+        compiled, on tuples), and the models' ``constrain`` and ``fault`` read any
+        sequence (bench/stepping.py measures the bookkeeping)."""
         t = (self.steps - self._reset_step) * self.dt
         self.steps += 1
         if self.fault is not None:
             return
+        new, fault = self._stepped(t, self._stepper)
+        if new is None and self._fallback is not None:
+            new, fault = self._stepped(t, self._fallback)
+        if new is not None:
+            self._values = new
+        self.fault = fault
+
+    def advance(self, n: int) -> None:
+        """``n`` calls of :meth:`step`; where nothing acts between the fixed RK4 steps
+        (:func:`steps_freely`), they are one call of the stepper's loop (compiled: a
+        publish period is one call of machine code), and from a step that ends non-finite
+        on, :meth:`step` takes them."""
+        done = 0
+        if self._steps is not None and self.fault is None:
+            try:
+                self._values, done = self._steps(self.steps - self._reset_step, self.dt,
+                                                 self._values, self._inputs, n)
+            except (ArithmeticError, ValueError):  # (it raised before assigning: none kept)
+                pass
+            self.steps += done
+        for _ in range(n - done):
+            self.step()
+
+    def _stepped(self, t: float, stepper) -> tuple[tuple | None, str | None]:
+        """(new state, fault) of the step from mode time t by ``stepper`` (a fixed step or
+        an ErrorControl); the state None if the step's arithmetic failed or ended
+        non-finite."""
+        fallback = stepper is self._fallback
         try:
             if self.integrator in ERROR_CONTROLLED:
-                new = self._control.advance(t, self._values, self._command_list, self.dt,
-                                            self._constrained)
+                if fallback:  # from where the compiled control stands
+                    stepper.carry_on(self._control)
+                new = stepper.advance(t, self._values, self._inputs, self.dt,
+                                      self._after_step)
             else:
                 new = self._dla_step() if self.integrator == 'dla' else \
-                    self._step(t, self._values, self._command_list)
+                    stepper(t, self._values, self._inputs)
             if not math.isfinite(sum(new)):  # a NaN or an infinity anywhere (or an overflow)
-                self.fault = f'non-finite state at t={self.time:.6f} s; integration stopped'
-                return
+                return None, f'non-finite state at t={self.time:.6f} s; integration stopped'
             if self.integrator not in ERROR_CONTROLLED:  # (there: after every step)
                 new = self._constrained(t + self.dt, new)
             fault = self._model.fault(new)
         except (ArithmeticError, ValueError) as error:
-            self.fault = (f'{type(error).__name__} ({error}) in the step to '
+            return None, (f'{type(error).__name__} ({error}) in the step to '
                           f't={self.time:.6f} s; integration stopped')
-            return
         if self.integrator == 'dla' and new is not self._dla_values:  # a joint stop acted
             self._momentum_state = self._dla.start(new)
-        self._values = new if type(new) is list else np.asarray(new, dtype=float).tolist()
-        self.fault = fault
+        if fallback and self.integrator in ERROR_CONTROLLED:  # the compiled one goes on from here
+            self._control.carry_on(stepper)
+        return (new if type(new) is tuple else tuple(np.asarray(new, dtype=float).tolist()),
+                fault)
 
-    def _constrained(self, t: float, x: list) -> list:
-        """The model's ``constrain`` at mode time t, as a float list (x itself if unchanged)."""
+    def _constrained(self, t: float, x: tuple) -> tuple:
+        """The model's ``constrain`` at mode time t, as a float tuple (x itself if
+        unchanged)."""
         new = self._model.constrain(self.mode, t, x, self._command)
-        return new if new is x or type(new) is list else np.asarray(new, dtype=float).tolist()
+        return new if new is x or type(new) is tuple else \
+            tuple(np.asarray(new, dtype=float).tolist())
 
     def _dla_step(self) -> list:
         """The discrete Lagrange-d'Alembert integrator's new state (its momentum kept)."""
@@ -170,7 +269,7 @@ class Simulation:
         new = self._model.state_from(q, self._dla.velocity(q, p))
         if np.all(np.isfinite(new)):
             self._momentum_state = momentum_state
-        self._dla_values = new.tolist()
+        self._dla_values = tuple(new.tolist())
         return self._dla_values
 
     @property
@@ -181,7 +280,7 @@ class Simulation:
     @command.setter
     def command(self, value) -> None:
         self._command = np.array(value, dtype=float)
-        self._command_list = self._command.tolist()
+        self._inputs = tuple(self._command.tolist())
 
     def run(self, duration: float, every: int = 1):
         """Step for ``duration`` seconds; (times, states) sampled every ``every`` steps."""

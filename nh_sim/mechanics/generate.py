@@ -281,7 +281,9 @@ class Module:
                 final.append(f'{s}')
             else:
                 final.append(f'{s} + _dt * {k1}')
-        inner.append('return [' + (',\n' + 3 * INDENT).join(final) + ']')
+        # a tuple, not a list: numba compiles it unchanged (nh_sim.compiled)
+        inner.append('return (' + (',\n' + 3 * INDENT).join(final)
+                     + (',)' if len(final) == 1 else ')'))
         body += [f'{INDENT}def {name}(t, _state, _inputs):']
         body += [2 * INDENT + line for line in inner]
         body.append(f'{INDENT}return {name}')
@@ -579,8 +581,7 @@ def embedded_pair(module: Module, name: str, accelerations) -> None:
             inner.append(f'_e_{s} = _h * ({combination(DOPRI5_E, i)})')
             inner.append(f'_scaled = _e_{s} / (_atol + _rtol * _max(abs({s}), abs({new[i]})))')
             inner.append('_total += _scaled * _scaled')
-    inner.append(f'return [{", ".join(new)}], [{", ".join(rates_new)}], '
-                 f'sqrt(_total / {len(state)})')
+    inner.append(f'return {_tuple(new)}, {_tuple(rates_new)}, sqrt(_total / {len(state)})')
     body += [f'{INDENT}def {name}(_t, _state, _inputs, _h, _rates):']
     body += [2 * INDENT + line for line in inner]
     body.append(f'{INDENT}return {name}')

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from nh_sim.compiled import compilable
 from nh_sim.integrators import PAIRS, rk4_step_floats
 from nh_sim.models.declared import DeclaredModel
 
@@ -37,7 +38,7 @@ class AttitudeModel(DeclaredModel):
 
     def stepper(self, mode, dt):
         if mode == 'dynamic' and hasattr(self.generated, 'rk4_step'):
-            return self.generated.rk4_step(*self._bound, float(dt))
+            return compilable(self.generated.rk4_step(*self._bound, float(dt)))
         if mode == 'dynamic':  # a module generated without fused steps: RK4 over its rates
             field, dt = self._float_field(), float(dt)
             return lambda t, x, u: rk4_step_floats(field, t, x, u, dt)
@@ -57,13 +58,13 @@ class AttitudeModel(DeclaredModel):
             part.start for part in self.declaration.quaternion_slices()))
 
     def constrain(self, mode, t, x, command):
-        """The state with each quaternion normalised, as a list of floats (the hot path)."""
-        state = x[:] if type(x) is list else [float(v) for v in x]
+        """The state with each quaternion normalised, as a tuple of floats (the hot path)."""
+        state = list(x) if type(x) in (list, tuple) else [float(v) for v in x]
         for i in self._quaternion_starts:
             w, a, b, c = state[i:i + 4]
             scale = 1.0 / math.sqrt(w * w + a * a + b * b + c * c)
             state[i:i + 4] = w * scale, a * scale, b * scale, c * scale
-        return state
+        return tuple(state)
 
     def state_problem(self, x):
         reason = super().state_problem(x)

@@ -14,6 +14,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from nh_sim.compiled import compilable
 from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.mechanics.declaration import Declaration
 from nh_sim.models.base import Model, PhysicalParameter
@@ -57,20 +58,22 @@ class DeclaredModel(Model, LagrangianForm):
         return self._equations.rates(x, u)
 
     def stepper(self, mode, dt):
-        """The generated fused RK4 step: of the dynamic mode, and of the kinematic mode
-        (q' = B(q) s with the speeds s that realise the command, ``kinematic_state``)."""
+        """The generated fused RK4 step: of the dynamic mode (:func:`compilable`), and of
+        the kinematic mode (q' = B(q) s with the speeds s that realise the command,
+        ``kinematic_state``)."""
         if mode == 'dynamic':
-            return self.generated.rk4_step(*self._bound, float(dt))
+            return compilable(self.generated.rk4_step(*self._bound, float(dt)))
         if mode == 'kinematic':
             step = self.generated.kinematic_rk4_step(*self._bound, float(dt))
             return lambda t, x, v: step(t, self.kinematic_state(x, v).tolist(), v)
         return super().stepper(mode, dt)
 
     def pair(self, mode, rtol, atol, method='dopri5'):
-        """The generated fused Dormand–Prince 5(4) step of the dynamic mode (the generic
-        one over ``rate_field`` for the other modes and for DOP853)."""
+        """The generated fused Dormand–Prince 5(4) step of the dynamic mode (compilable;
+        the generic one over ``rate_field`` for the other modes and for DOP853)."""
         if mode == 'dynamic' and method == 'dopri5' and hasattr(self.generated, 'dopri5_pair'):
-            return self.generated.dopri5_pair(*self._bound, float(rtol), float(atol))
+            return compilable(self.generated.dopri5_pair(*self._bound, float(rtol),
+                                                         float(atol)))
         return super().pair(mode, rtol, atol, method)
 
     def energy(self, x):

@@ -443,7 +443,7 @@ class SimNode(GuardedNode):
     def _build_simulation(self, values):
         try:
             return Simulation(self._model, self._mode, self._dt, self._initial_state,
-                              values['integrator'], values['tolerance'])
+                              values['integrator'], values['tolerance']).compile()
         except ValueError as error:
             raise ParameterError('integrator', str(error)) from None
 
@@ -495,8 +495,7 @@ class SimNode(GuardedNode):
         taking each vehicle's next waiting command, if ``take_commands``)."""
         sim, period = self._sim, self._steps_per_publish
         while sim.steps < target and self.context.ok():
-            for _ in range(min(target, (sim.steps // period + 1) * period) - sim.steps):
-                sim.step()
+            sim.advance(min(target, (sim.steps // period + 1) * period) - sim.steps)
             if sim.steps % period == 0:
                 for vehicle in self._vehicles:
                     vehicle.follow_plan(self.sim_time)

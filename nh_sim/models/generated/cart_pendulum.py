@@ -120,10 +120,10 @@ def rk4_step(cart_mass, pendulum_mass, length, gravity, _dt):
         _z13_4 = (_z10_4*_z12_4*_z3 + _z11_4*_z2)/(_z1 + (_z10_4*_z10_4)*m)
         _k4_s_dot = _z9*(_z10_4*_z13_4*_z4 + _z12_4)
         _k4_phi_dot = _z13_4*_z6
-        return [s + _sixth * (s_dot + 2.0 * (_s2_s_dot + _s3_s_dot) + _s4_s_dot),
+        return (s + _sixth * (s_dot + 2.0 * (_s2_s_dot + _s3_s_dot) + _s4_s_dot),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s3_phi_dot) + _s4_phi_dot),
             s_dot + _sixth * (_k1_s_dot + 2.0 * (_k2_s_dot + _k3_s_dot) + _k4_s_dot),
-            phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot)]
+            phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot))
     return rk4_step
 
 
@@ -213,7 +213,7 @@ def dopri5_pair(cart_mass, pendulum_mass, length, gravity, _rtol, _atol):
         _e_phi_dot = _h * (0.0012326388888888888 * _k1_phi_dot + -0.0042527702905061394 * _k3_phi_dot + 0.03697916666666667 * _k4_phi_dot + -0.05086379716981132 * _k5_phi_dot + 0.0419047619047619 * _k6_phi_dot + -0.025 * _k7_phi_dot)
         _scaled = _e_phi_dot / (_atol + _rtol * _max(abs(phi_dot), abs(_new_phi_dot)))
         _total += _scaled * _scaled
-        return [_new_s, _new_phi, _new_s_dot, _new_phi_dot], [_new_s_dot, _new_phi_dot, _k7_s_dot, _k7_phi_dot], sqrt(_total / 4)
+        return (_new_s, _new_phi, _new_s_dot, _new_phi_dot), (_new_s_dot, _new_phi_dot, _k7_s_dot, _k7_phi_dot), sqrt(_total / 4)
     return dopri5_pair
 
 
@@ -223,10 +223,10 @@ def kinematic_rk4_step(cart_mass, pendulum_mass, length, gravity, _dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         s, phi, s_dot, phi_dot = _state
-        return [s + _sixth * (s_dot + 2.0 * (s_dot + s_dot) + s_dot),
+        return (s + _sixth * (s_dot + 2.0 * (s_dot + s_dot) + s_dot),
             phi + _sixth * (phi_dot + 2.0 * (phi_dot + phi_dot) + phi_dot),
             s_dot,
-            phi_dot]
+            phi_dot)
     return kinematic_rk4_step
 
 

@@ -192,14 +192,14 @@ def rk4_step(mass, radius, inertia_axle, inertia_diameter, gravity, _dt):
         _k4_theta_dot = _z3*((_s4_phi_dot*_s4_phi_dot)*_z13*_z20_4 + _s4_phi_dot*_z19_4*_z2 + _z0*_z17_4)
         _k4_phi_dot = _z22_4*(_z17_4*_z25_4*_z9 + _z24_4)
         _k4_psi_dot = _z10*_z25_4
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             theta + _sixth * (theta_dot + 2.0 * (_s2_theta_dot + _s3_theta_dot) + _s4_theta_dot),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s3_phi_dot) + _s4_phi_dot),
             psi + _sixth * (psi_dot + 2.0 * (_s2_psi_dot + _s3_psi_dot) + _s4_psi_dot),
             theta_dot + _sixth * (_k1_theta_dot + 2.0 * (_k2_theta_dot + _k3_theta_dot) + _k4_theta_dot),
             phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot),
-            psi_dot + _sixth * (_k1_psi_dot + 2.0 * (_k2_psi_dot + _k3_psi_dot) + _k4_psi_dot)]
+            psi_dot + _sixth * (_k1_psi_dot + 2.0 * (_k2_psi_dot + _k3_psi_dot) + _k4_psi_dot))
     return rk4_step
 
 
@@ -375,7 +375,7 @@ def dopri5_pair(mass, radius, inertia_axle, inertia_diameter, gravity, _rtol, _a
         _e_psi_dot = _h * (0.0012326388888888888 * _k1_psi_dot + -0.0042527702905061394 * _k3_psi_dot + 0.03697916666666667 * _k4_psi_dot + -0.05086379716981132 * _k5_psi_dot + 0.0419047619047619 * _k6_psi_dot + -0.025 * _k7_psi_dot)
         _scaled = _e_psi_dot / (_atol + _rtol * _max(abs(psi_dot), abs(_new_psi_dot)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_theta, _new_phi, _new_psi, _new_theta_dot, _new_phi_dot, _new_psi_dot], [_k7_x, _k7_y, _new_theta_dot, _new_phi_dot, _new_psi_dot, _k7_theta_dot, _k7_phi_dot, _k7_psi_dot], sqrt(_total / 8)
+        return (_new_x, _new_y, _new_theta, _new_phi, _new_psi, _new_theta_dot, _new_phi_dot, _new_psi_dot), (_k7_x, _k7_y, _new_theta_dot, _new_phi_dot, _new_psi_dot, _k7_theta_dot, _k7_phi_dot, _k7_psi_dot), sqrt(_total / 8)
     return dopri5_pair
 
 
@@ -395,14 +395,14 @@ def kinematic_rk4_step(mass, radius, inertia_axle, inertia_diameter, gravity, _d
         _s4_phi = phi + _dt * phi_dot
         _k4_x = _z0*cos(_s4_phi)
         _k4_y = _z0*sin(_s4_phi)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k2_y) + _k4_y),
             theta + _sixth * (theta_dot + 2.0 * (theta_dot + theta_dot) + theta_dot),
             phi + _sixth * (phi_dot + 2.0 * (phi_dot + phi_dot) + phi_dot),
             psi + _sixth * (psi_dot + 2.0 * (psi_dot + psi_dot) + psi_dot),
             theta_dot,
             phi_dot,
-            psi_dot]
+            psi_dot)
     return kinematic_rk4_step
 
 

@@ -87,11 +87,11 @@ def rk4_step(_dt):
         _z3_4 = _z0_4*(_z1_4*_z2_4*u_u1 + u_u2)/((_s4_x*_s4_x) + _z0_4)
         _k4_z = -_s4_x*_s4_y_dot + _s4_x_dot*_s4_y
         _k4_x_dot = _z1_4*(_z2_4*_z3_4 + u_u1)
-        return [x + _sixth * (x_dot + 2.0 * (_s2_x_dot + _s3_x_dot) + _s4_x_dot),
+        return (x + _sixth * (x_dot + 2.0 * (_s2_x_dot + _s3_x_dot) + _s4_x_dot),
             y + _sixth * (y_dot + 2.0 * (_s2_y_dot + _s3_y_dot) + _s4_y_dot),
             z + _sixth * (_k1_z + 2.0 * (_k2_z + _k3_z) + _k4_z),
             x_dot + _sixth * (_k1_x_dot + 2.0 * (_k2_x_dot + _k3_x_dot) + _k4_x_dot),
-            y_dot + _sixth * (_z3 + 2.0 * (_z3_2 + _z3_3) + _z3_4)]
+            y_dot + _sixth * (_z3 + 2.0 * (_z3_2 + _z3_3) + _z3_4))
     return rk4_step
 
 
@@ -178,7 +178,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_dot = _h * (0.0012326388888888888 * _k1_y_dot + -0.0042527702905061394 * _z3_3 + 0.03697916666666667 * _z3_4 + -0.05086379716981132 * _z3_5 + 0.0419047619047619 * _z3_6 + -0.025 * _z3_7)
         _scaled = _e_y_dot / (_atol + _rtol * _max(abs(y_dot), abs(_new_y_dot)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_z, _new_x_dot, _new_y_dot], [_new_x_dot, _new_y_dot, _k7_z, _k7_x_dot, _z3_7], sqrt(_total / 5)
+        return (_new_x, _new_y, _new_z, _new_x_dot, _new_y_dot), (_new_x_dot, _new_y_dot, _k7_z, _k7_x_dot, _z3_7), sqrt(_total / 5)
     return dopri5_pair
 
 
@@ -195,11 +195,11 @@ def kinematic_rk4_step(_dt):
         _s4_x = x + _dt * x_dot
         _s4_y = y + _dt * y_dot
         _k4_z = -_s4_x*y_dot + _s4_y*x_dot
-        return [x + _sixth * (x_dot + 2.0 * (x_dot + x_dot) + x_dot),
+        return (x + _sixth * (x_dot + 2.0 * (x_dot + x_dot) + x_dot),
             y + _sixth * (y_dot + 2.0 * (y_dot + y_dot) + y_dot),
             z + _sixth * (_k1_z + 2.0 * (_k2_z + _k2_z) + _k4_z),
             x_dot,
-            y_dot]
+            y_dot)
     return kinematic_rk4_step
 
 

@@ -91,11 +91,11 @@ def rk4_step(mass, inertia, slope, gravity, _dt):
         _k4_x = _s4_v*_z3_4
         _k4_y = _s4_v*sin(_s4_phi)
         _k4_v = _z1*(_z0*_z3_4 + u_blade_force)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s2_phi_dot) + _s4_phi_dot),
             v + _sixth * (_k1_v + 2.0 * (_k2_v + _k3_v) + _k4_v),
-            phi_dot + _dt * _k_phi_dot]
+            phi_dot + _dt * _k_phi_dot)
     return rk4_step
 
 
@@ -170,7 +170,7 @@ def dopri5_pair(mass, inertia, slope, gravity, _rtol, _atol):
         _e_v = _h * (0.0012326388888888888 * _k1_v + -0.0042527702905061394 * _k3_v + 0.03697916666666667 * _k4_v + -0.05086379716981132 * _k5_v + 0.0419047619047619 * _k6_v + -0.025 * _k7_v)
         _scaled = _e_v / (_atol + _rtol * _max(abs(v), abs(_new_v)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_phi, _new_v, _new_phi_dot], [_k7_x, _k7_y, _new_phi_dot, _k7_v, _k_phi_dot], sqrt(_total / 5)
+        return (_new_x, _new_y, _new_phi, _new_v, _new_phi_dot), (_k7_x, _k7_y, _new_phi_dot, _k7_v, _k_phi_dot), sqrt(_total / 5)
     return dopri5_pair
 
 
@@ -188,11 +188,11 @@ def kinematic_rk4_step(mass, inertia, slope, gravity, _dt):
         _s4_phi = phi + _dt * phi_dot
         _k4_x = v*cos(_s4_phi)
         _k4_y = v*sin(_s4_phi)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k2_y) + _k4_y),
             phi + _sixth * (phi_dot + 2.0 * (phi_dot + phi_dot) + phi_dot),
             v,
-            phi_dot]
+            phi_dot)
     return kinematic_rk4_step
 
 

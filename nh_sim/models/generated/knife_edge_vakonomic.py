@@ -129,13 +129,13 @@ def rk4_step(mass, inertia, slope, gravity, _dt):
         _k4_y_dot = _z1*(_z10_4*_z11_4 + _z13_4*_z9_4 + _z4*_z9_4 + _z6_4*_z8_4 + _z8_4*u_blade_force)
         _k4_phi_dot = _z2*(-_s4_multiplier0*_s4_y_dot*_z8_4 - _s4_multiplier0*_z14_4 + u_yaw_torque)
         _k4_multiplier0 = -_s4_phi_dot*_z14_4*m - _z13_4*_z8_4 + _z3*_z8_4
-        return [x + _sixth * (x_dot + 2.0 * (_s2_x_dot + _s3_x_dot) + _s4_x_dot),
+        return (x + _sixth * (x_dot + 2.0 * (_s2_x_dot + _s3_x_dot) + _s4_x_dot),
             y + _sixth * (y_dot + 2.0 * (_s2_y_dot + _s3_y_dot) + _s4_y_dot),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s3_phi_dot) + _s4_phi_dot),
             x_dot + _sixth * (_k1_x_dot + 2.0 * (_k2_x_dot + _k3_x_dot) + _k4_x_dot),
             y_dot + _sixth * (_k1_y_dot + 2.0 * (_k2_y_dot + _k3_y_dot) + _k4_y_dot),
             phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot),
-            multiplier0 + _sixth * (_k1_multiplier0 + 2.0 * (_k2_multiplier0 + _k3_multiplier0) + _k4_multiplier0)]
+            multiplier0 + _sixth * (_k1_multiplier0 + 2.0 * (_k2_multiplier0 + _k3_multiplier0) + _k4_multiplier0))
     return rk4_step
 
 

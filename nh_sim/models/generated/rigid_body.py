@@ -155,13 +155,13 @@ def rk4_step(lambda1, lambda2, lambda3, _dt):
         _k4_Omega1 = _z0*(-_s4_Omega2*_z8_4 + _s4_Omega3*_z9_4)
         _k4_Omega2 = _z1*(_s4_Omega1*_z8_4 - _s4_Omega3*_z10_4)
         _k4_Omega3 = _z2*(-_s4_Omega1*_z9_4 + _s4_Omega2*_z10_4)
-        return [q_w + _sixth * (_k1_q_w + 2.0 * (_k2_q_w + _k3_q_w) + _k4_q_w),
+        return (q_w + _sixth * (_k1_q_w + 2.0 * (_k2_q_w + _k3_q_w) + _k4_q_w),
             q_x + _sixth * (_k1_q_x + 2.0 * (_k2_q_x + _k3_q_x) + _k4_q_x),
             q_y + _sixth * (_k1_q_y + 2.0 * (_k2_q_y + _k3_q_y) + _k4_q_y),
             q_z + _sixth * (_k1_q_z + 2.0 * (_k2_q_z + _k3_q_z) + _k4_q_z),
             Omega1 + _sixth * (_k1_Omega1 + 2.0 * (_k2_Omega1 + _k3_Omega1) + _k4_Omega1),
             Omega2 + _sixth * (_k1_Omega2 + 2.0 * (_k2_Omega2 + _k3_Omega2) + _k4_Omega2),
-            Omega3 + _sixth * (_k1_Omega3 + 2.0 * (_k2_Omega3 + _k3_Omega3) + _k4_Omega3)]
+            Omega3 + _sixth * (_k1_Omega3 + 2.0 * (_k2_Omega3 + _k3_Omega3) + _k4_Omega3))
     return rk4_step
 
 
@@ -330,7 +330,7 @@ def dopri5_pair(lambda1, lambda2, lambda3, _rtol, _atol):
         _e_Omega3 = _h * (0.0012326388888888888 * _k1_Omega3 + -0.0042527702905061394 * _k3_Omega3 + 0.03697916666666667 * _k4_Omega3 + -0.05086379716981132 * _k5_Omega3 + 0.0419047619047619 * _k6_Omega3 + -0.025 * _k7_Omega3)
         _scaled = _e_Omega3 / (_atol + _rtol * _max(abs(Omega3), abs(_new_Omega3)))
         _total += _scaled * _scaled
-        return [_new_q_w, _new_q_x, _new_q_y, _new_q_z, _new_Omega1, _new_Omega2, _new_Omega3], [_k7_q_w, _k7_q_x, _k7_q_y, _k7_q_z, _k7_Omega1, _k7_Omega2, _k7_Omega3], sqrt(_total / 7)
+        return (_new_q_w, _new_q_x, _new_q_y, _new_q_z, _new_Omega1, _new_Omega2, _new_Omega3), (_k7_q_w, _k7_q_x, _k7_q_y, _k7_q_z, _k7_Omega1, _k7_Omega2, _k7_Omega3), sqrt(_total / 7)
     return dopri5_pair
 
 

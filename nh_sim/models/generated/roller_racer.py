@@ -255,12 +255,12 @@ def rk4_step(mass, inertia_body1, inertia_body2, d1, d2, wheel_damping, _dt):
         _k4_theta = _z23_4*(-_s4_phi_dot*d2 + _s4_v*_z24_4)
         _k4_v = _z23_4*_z27_4*(_z37_4 - _z29_4*_z38_4/(_z22_4*_z22_4))
         _k4_phi_dot = _z38_4/_z30_4
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             theta + _sixth * (_k1_theta + 2.0 * (_k2_theta + _k3_theta) + _k4_theta),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s3_phi_dot) + _s4_phi_dot),
             v + _sixth * (_k1_v + 2.0 * (_k2_v + _k3_v) + _k4_v),
-            phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot)]
+            phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot))
     return rk4_step
 
 
@@ -477,7 +477,7 @@ def dopri5_pair(mass, inertia_body1, inertia_body2, d1, d2, wheel_damping, _rtol
         _e_phi_dot = _h * (0.0012326388888888888 * _k1_phi_dot + -0.0042527702905061394 * _k3_phi_dot + 0.03697916666666667 * _k4_phi_dot + -0.05086379716981132 * _k5_phi_dot + 0.0419047619047619 * _k6_phi_dot + -0.025 * _k7_phi_dot)
         _scaled = _e_phi_dot / (_atol + _rtol * _max(abs(phi_dot), abs(_new_phi_dot)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_theta, _new_phi, _new_v, _new_phi_dot], [_k7_x, _k7_y, _k7_theta, _new_phi_dot, _k7_v, _k7_phi_dot], sqrt(_total / 6)
+        return (_new_x, _new_y, _new_theta, _new_phi, _new_v, _new_phi_dot), (_k7_x, _k7_y, _k7_theta, _new_phi_dot, _k7_v, _k7_phi_dot), sqrt(_total / 6)
     return dopri5_pair
 
 
@@ -503,12 +503,12 @@ def kinematic_rk4_step(mass, inertia_body1, inertia_body2, d1, d2, wheel_damping
         _k4_x = v*cos(_s4_theta)
         _k4_y = v*sin(_s4_theta)
         _k4_theta = (-d2*phi_dot + v*sin(_s4_phi))/(d1*cos(_s4_phi) + d2)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             theta + _sixth * (_k1_theta + 2.0 * (_k2_theta + _k2_theta) + _k4_theta),
             phi + _sixth * (phi_dot + 2.0 * (phi_dot + phi_dot) + phi_dot),
             v,
-            phi_dot]
+            phi_dot)
     return kinematic_rk4_step
 
 

@@ -440,7 +440,7 @@ def rk4_step(mass, radius, inertia1, inertia2, inertia3, plate_rate, _dt):
         _k4_q_y = _s4_q_w*_z34_4 - _s4_q_x*_z35_4 + _s4_q_z*_z31_4
         _k4_q_z = _s4_q_w*_z35_4 + _s4_q_x*_z34_4 - _s4_q_y*_z31_4
         _k4_Omega1 = _z40_4*(_z54_4 + _z57_4*_z60_4 + _z58_4*_z61_4)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             q_w + _sixth * (_k1_q_w + 2.0 * (_k2_q_w + _k3_q_w) + _k4_q_w),
             q_x + _sixth * (_k1_q_x + 2.0 * (_k2_q_x + _k3_q_x) + _k4_q_x),
@@ -448,7 +448,7 @@ def rk4_step(mass, radius, inertia1, inertia2, inertia3, plate_rate, _dt):
             q_z + _sixth * (_k1_q_z + 2.0 * (_k2_q_z + _k3_q_z) + _k4_q_z),
             Omega1 + _sixth * (_k1_Omega1 + 2.0 * (_k2_Omega1 + _k3_Omega1) + _k4_Omega1),
             Omega2 + _sixth * (_z61 + 2.0 * (_z61_2 + _z61_3) + _z61_4),
-            Omega3 + _sixth * (_z60 + 2.0 * (_z60_2 + _z60_3) + _z60_4)]
+            Omega3 + _sixth * (_z60 + 2.0 * (_z60_2 + _z60_3) + _z60_4))
     return rk4_step
 
 
@@ -888,7 +888,7 @@ def dopri5_pair(mass, radius, inertia1, inertia2, inertia3, plate_rate, _rtol, _
         _e_Omega3 = _h * (0.0012326388888888888 * _k1_Omega3 + -0.0042527702905061394 * _z60_3 + 0.03697916666666667 * _z60_4 + -0.05086379716981132 * _z60_5 + 0.0419047619047619 * _z60_6 + -0.025 * _z60_7)
         _scaled = _e_Omega3 / (_atol + _rtol * _max(abs(Omega3), abs(_new_Omega3)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_q_w, _new_q_x, _new_q_y, _new_q_z, _new_Omega1, _new_Omega2, _new_Omega3], [_k7_x, _k7_y, _k7_q_w, _k7_q_x, _k7_q_y, _k7_q_z, _k7_Omega1, _z61_7, _z60_7], sqrt(_total / 9)
+        return (_new_x, _new_y, _new_q_w, _new_q_x, _new_q_y, _new_q_z, _new_Omega1, _new_Omega2, _new_Omega3), (_k7_x, _k7_y, _k7_q_w, _k7_q_x, _k7_q_y, _k7_q_z, _k7_Omega1, _z61_7, _z60_7), sqrt(_total / 9)
     return dopri5_pair
 
 

@@ -192,7 +192,7 @@ def rk4_step(inertia1, inertia2, inertia3, rotor_inertia12, rotor_inertia3, _dt)
         _k4_Omega2 = _z1*(_s4_Omega1*_z14_4 - _s4_Omega3*_z15_4)
         _k4_Omega3 = _z6*(_s4_Omega2*_z15_4 - _z16_4 + _z17_4*_z3)
         _k4_alpha_dot = _z17_4*_z7
-        return [q_w + _sixth * (_k1_q_w + 2.0 * (_k2_q_w + _k3_q_w) + _k4_q_w),
+        return (q_w + _sixth * (_k1_q_w + 2.0 * (_k2_q_w + _k3_q_w) + _k4_q_w),
             q_x + _sixth * (_k1_q_x + 2.0 * (_k2_q_x + _k3_q_x) + _k4_q_x),
             q_y + _sixth * (_k1_q_y + 2.0 * (_k2_q_y + _k3_q_y) + _k4_q_y),
             q_z + _sixth * (_k1_q_z + 2.0 * (_k2_q_z + _k3_q_z) + _k4_q_z),
@@ -200,7 +200,7 @@ def rk4_step(inertia1, inertia2, inertia3, rotor_inertia12, rotor_inertia3, _dt)
             Omega2 + _sixth * (_k1_Omega2 + 2.0 * (_k2_Omega2 + _k3_Omega2) + _k4_Omega2),
             Omega3 + _sixth * (_k1_Omega3 + 2.0 * (_k2_Omega3 + _k3_Omega3) + _k4_Omega3),
             alpha + _sixth * (alpha_dot + 2.0 * (_s2_alpha_dot + _s3_alpha_dot) + _s4_alpha_dot),
-            alpha_dot + _sixth * (_k1_alpha_dot + 2.0 * (_k2_alpha_dot + _k3_alpha_dot) + _k4_alpha_dot)]
+            alpha_dot + _sixth * (_k1_alpha_dot + 2.0 * (_k2_alpha_dot + _k3_alpha_dot) + _k4_alpha_dot))
     return rk4_step
 
 
@@ -406,7 +406,7 @@ def dopri5_pair(inertia1, inertia2, inertia3, rotor_inertia12, rotor_inertia3, _
         _e_alpha_dot = _h * (0.0012326388888888888 * _k1_alpha_dot + -0.0042527702905061394 * _k3_alpha_dot + 0.03697916666666667 * _k4_alpha_dot + -0.05086379716981132 * _k5_alpha_dot + 0.0419047619047619 * _k6_alpha_dot + -0.025 * _k7_alpha_dot)
         _scaled = _e_alpha_dot / (_atol + _rtol * _max(abs(alpha_dot), abs(_new_alpha_dot)))
         _total += _scaled * _scaled
-        return [_new_q_w, _new_q_x, _new_q_y, _new_q_z, _new_Omega1, _new_Omega2, _new_Omega3, _new_alpha, _new_alpha_dot], [_k7_q_w, _k7_q_x, _k7_q_y, _k7_q_z, _k7_Omega1, _k7_Omega2, _k7_Omega3, _new_alpha_dot, _k7_alpha_dot], sqrt(_total / 9)
+        return (_new_q_w, _new_q_x, _new_q_y, _new_q_z, _new_Omega1, _new_Omega2, _new_Omega3, _new_alpha, _new_alpha_dot), (_k7_q_w, _k7_q_x, _k7_q_y, _k7_q_z, _k7_Omega1, _k7_Omega2, _k7_Omega3, _new_alpha_dot, _k7_alpha_dot), sqrt(_total / 9)
     return dopri5_pair
 
 

@@ -89,11 +89,11 @@ def rk4_step(mass, inertia, blade_offset, _dt):
         _k4_y = _s4_v*sin(_s4_theta)
         _k4_v = _z1*((_s4_omega*_s4_omega)*_z4 + u_blade_force)
         _k4_omega = _z3*(_s4_omega*_s4_v*_z2 + u_yaw_torque)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             theta + _sixth * (omega + 2.0 * (_s2_omega + _s3_omega) + _s4_omega),
             v + _sixth * (_k1_v + 2.0 * (_k2_v + _k3_v) + _k4_v),
-            omega + _sixth * (_k1_omega + 2.0 * (_k2_omega + _k3_omega) + _k4_omega)]
+            omega + _sixth * (_k1_omega + 2.0 * (_k2_omega + _k3_omega) + _k4_omega))
     return rk4_step
 
 
@@ -170,7 +170,7 @@ def dopri5_pair(mass, inertia, blade_offset, _rtol, _atol):
         _e_omega = _h * (0.0012326388888888888 * _k1_omega + -0.0042527702905061394 * _k3_omega + 0.03697916666666667 * _k4_omega + -0.05086379716981132 * _k5_omega + 0.0419047619047619 * _k6_omega + -0.025 * _k7_omega)
         _scaled = _e_omega / (_atol + _rtol * _max(abs(omega), abs(_new_omega)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_theta, _new_v, _new_omega], [_k7_x, _k7_y, _new_omega, _k7_v, _k7_omega], sqrt(_total / 5)
+        return (_new_x, _new_y, _new_theta, _new_v, _new_omega), (_k7_x, _k7_y, _new_omega, _k7_v, _k7_omega), sqrt(_total / 5)
     return dopri5_pair
 
 
@@ -188,11 +188,11 @@ def kinematic_rk4_step(mass, inertia, blade_offset, _dt):
         _s4_theta = theta + _dt * omega
         _k4_x = v*cos(_s4_theta)
         _k4_y = v*sin(_s4_theta)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k2_y) + _k4_y),
             theta + _sixth * (omega + 2.0 * (omega + omega) + omega),
             v,
-            omega]
+            omega)
     return kinematic_rk4_step
 
 

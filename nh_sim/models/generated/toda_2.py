@@ -62,10 +62,10 @@ def rk4_step(_dt):
         _s4_y_2 = y_2 + _dt * _z0_3
         _z0_4 = exp(_s4_x_1 - _s4_x_2)
         _k4_y_1 = -_z0_4
-        return [x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
             x_2 + _sixth * (y_2 + 2.0 * (_s2_y_2 + _s3_y_2) + _s4_y_2),
             y_1 + _sixth * (_k1_y_1 + 2.0 * (_k2_y_1 + _k3_y_1) + _k4_y_1),
-            y_2 + _sixth * (_z0 + 2.0 * (_z0_2 + _z0_3) + _z0_4)]
+            y_2 + _sixth * (_z0 + 2.0 * (_z0_2 + _z0_3) + _z0_4))
     return rk4_step
 
 
@@ -123,7 +123,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_2 = _h * (0.0012326388888888888 * _k1_y_2 + -0.0042527702905061394 * _z0_3 + 0.03697916666666667 * _z0_4 + -0.05086379716981132 * _z0_5 + 0.0419047619047619 * _z0_6 + -0.025 * _z0_7)
         _scaled = _e_y_2 / (_atol + _rtol * _max(abs(y_2), abs(_new_y_2)))
         _total += _scaled * _scaled
-        return [_new_x_1, _new_x_2, _new_y_1, _new_y_2], [_new_y_1, _new_y_2, _k7_y_1, _z0_7], sqrt(_total / 4)
+        return (_new_x_1, _new_x_2, _new_y_1, _new_y_2), (_new_y_1, _new_y_2, _k7_y_1, _z0_7), sqrt(_total / 4)
     return dopri5_pair
 
 
@@ -133,10 +133,10 @@ def kinematic_rk4_step(_dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         x_1, x_2, y_1, y_2 = _state
-        return [x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
             x_2 + _sixth * (y_2 + 2.0 * (y_2 + y_2) + y_2),
             y_1,
-            y_2]
+            y_2)
     return kinematic_rk4_step
 
 

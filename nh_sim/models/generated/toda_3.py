@@ -78,12 +78,12 @@ def rk4_step(_dt):
         _z1_4 = exp(_s4_x_2 - _s4_x_3)
         _k4_y_1 = -_z0_4
         _k4_y_2 = _z0_4 - _z1_4
-        return [x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
             x_2 + _sixth * (y_2 + 2.0 * (_s2_y_2 + _s3_y_2) + _s4_y_2),
             x_3 + _sixth * (y_3 + 2.0 * (_s2_y_3 + _s3_y_3) + _s4_y_3),
             y_1 + _sixth * (_k1_y_1 + 2.0 * (_k2_y_1 + _k3_y_1) + _k4_y_1),
             y_2 + _sixth * (_k1_y_2 + 2.0 * (_k2_y_2 + _k3_y_2) + _k4_y_2),
-            y_3 + _sixth * (_z1 + 2.0 * (_z1_2 + _z1_3) + _z1_4)]
+            y_3 + _sixth * (_z1 + 2.0 * (_z1_2 + _z1_3) + _z1_4))
     return rk4_step
 
 
@@ -171,7 +171,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_3 = _h * (0.0012326388888888888 * _k1_y_3 + -0.0042527702905061394 * _z1_3 + 0.03697916666666667 * _z1_4 + -0.05086379716981132 * _z1_5 + 0.0419047619047619 * _z1_6 + -0.025 * _z1_7)
         _scaled = _e_y_3 / (_atol + _rtol * _max(abs(y_3), abs(_new_y_3)))
         _total += _scaled * _scaled
-        return [_new_x_1, _new_x_2, _new_x_3, _new_y_1, _new_y_2, _new_y_3], [_new_y_1, _new_y_2, _new_y_3, _k7_y_1, _k7_y_2, _z1_7], sqrt(_total / 6)
+        return (_new_x_1, _new_x_2, _new_x_3, _new_y_1, _new_y_2, _new_y_3), (_new_y_1, _new_y_2, _new_y_3, _k7_y_1, _k7_y_2, _z1_7), sqrt(_total / 6)
     return dopri5_pair
 
 
@@ -181,12 +181,12 @@ def kinematic_rk4_step(_dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         x_1, x_2, x_3, y_1, y_2, y_3 = _state
-        return [x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
             x_2 + _sixth * (y_2 + 2.0 * (y_2 + y_2) + y_2),
             x_3 + _sixth * (y_3 + 2.0 * (y_3 + y_3) + y_3),
             y_1,
             y_2,
-            y_3]
+            y_3)
     return kinematic_rk4_step
 
 

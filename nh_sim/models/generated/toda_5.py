@@ -110,7 +110,7 @@ def rk4_step(_dt):
         _k4_y_2 = _z0_4 - _z1_4
         _k4_y_3 = _z1_4 - _z2_4
         _k4_y_4 = _z2_4 - _z3_4
-        return [x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
             x_2 + _sixth * (y_2 + 2.0 * (_s2_y_2 + _s3_y_2) + _s4_y_2),
             x_3 + _sixth * (y_3 + 2.0 * (_s2_y_3 + _s3_y_3) + _s4_y_3),
             x_4 + _sixth * (y_4 + 2.0 * (_s2_y_4 + _s3_y_4) + _s4_y_4),
@@ -119,7 +119,7 @@ def rk4_step(_dt):
             y_2 + _sixth * (_k1_y_2 + 2.0 * (_k2_y_2 + _k3_y_2) + _k4_y_2),
             y_3 + _sixth * (_k1_y_3 + 2.0 * (_k2_y_3 + _k3_y_3) + _k4_y_3),
             y_4 + _sixth * (_k1_y_4 + 2.0 * (_k2_y_4 + _k3_y_4) + _k4_y_4),
-            y_5 + _sixth * (_z3 + 2.0 * (_z3_2 + _z3_3) + _z3_4)]
+            y_5 + _sixth * (_z3 + 2.0 * (_z3_2 + _z3_3) + _z3_4))
     return rk4_step
 
 
@@ -267,7 +267,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_5 = _h * (0.0012326388888888888 * _k1_y_5 + -0.0042527702905061394 * _z3_3 + 0.03697916666666667 * _z3_4 + -0.05086379716981132 * _z3_5 + 0.0419047619047619 * _z3_6 + -0.025 * _z3_7)
         _scaled = _e_y_5 / (_atol + _rtol * _max(abs(y_5), abs(_new_y_5)))
         _total += _scaled * _scaled
-        return [_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5], [_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _z3_7], sqrt(_total / 10)
+        return (_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5), (_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _z3_7), sqrt(_total / 10)
     return dopri5_pair
 
 
@@ -277,7 +277,7 @@ def kinematic_rk4_step(_dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         x_1, x_2, x_3, x_4, x_5, y_1, y_2, y_3, y_4, y_5 = _state
-        return [x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
             x_2 + _sixth * (y_2 + 2.0 * (y_2 + y_2) + y_2),
             x_3 + _sixth * (y_3 + 2.0 * (y_3 + y_3) + y_3),
             x_4 + _sixth * (y_4 + 2.0 * (y_4 + y_4) + y_4),
@@ -286,7 +286,7 @@ def kinematic_rk4_step(_dt):
             y_2,
             y_3,
             y_4,
-            y_5]
+            y_5)
     return kinematic_rk4_step
 
 

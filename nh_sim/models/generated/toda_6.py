@@ -126,7 +126,7 @@ def rk4_step(_dt):
         _k4_y_3 = _z1_4 - _z2_4
         _k4_y_4 = _z2_4 - _z3_4
         _k4_y_5 = _z3_4 - _z4_4
-        return [x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
             x_2 + _sixth * (y_2 + 2.0 * (_s2_y_2 + _s3_y_2) + _s4_y_2),
             x_3 + _sixth * (y_3 + 2.0 * (_s2_y_3 + _s3_y_3) + _s4_y_3),
             x_4 + _sixth * (y_4 + 2.0 * (_s2_y_4 + _s3_y_4) + _s4_y_4),
@@ -137,7 +137,7 @@ def rk4_step(_dt):
             y_3 + _sixth * (_k1_y_3 + 2.0 * (_k2_y_3 + _k3_y_3) + _k4_y_3),
             y_4 + _sixth * (_k1_y_4 + 2.0 * (_k2_y_4 + _k3_y_4) + _k4_y_4),
             y_5 + _sixth * (_k1_y_5 + 2.0 * (_k2_y_5 + _k3_y_5) + _k4_y_5),
-            y_6 + _sixth * (_z4 + 2.0 * (_z4_2 + _z4_3) + _z4_4)]
+            y_6 + _sixth * (_z4 + 2.0 * (_z4_2 + _z4_3) + _z4_4))
     return rk4_step
 
 
@@ -315,7 +315,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_6 = _h * (0.0012326388888888888 * _k1_y_6 + -0.0042527702905061394 * _z4_3 + 0.03697916666666667 * _z4_4 + -0.05086379716981132 * _z4_5 + 0.0419047619047619 * _z4_6 + -0.025 * _z4_7)
         _scaled = _e_y_6 / (_atol + _rtol * _max(abs(y_6), abs(_new_y_6)))
         _total += _scaled * _scaled
-        return [_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_x_6, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6], [_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _k7_y_5, _z4_7], sqrt(_total / 12)
+        return (_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_x_6, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6), (_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _k7_y_5, _z4_7), sqrt(_total / 12)
     return dopri5_pair
 
 
@@ -325,7 +325,7 @@ def kinematic_rk4_step(_dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         x_1, x_2, x_3, x_4, x_5, x_6, y_1, y_2, y_3, y_4, y_5, y_6 = _state
-        return [x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
             x_2 + _sixth * (y_2 + 2.0 * (y_2 + y_2) + y_2),
             x_3 + _sixth * (y_3 + 2.0 * (y_3 + y_3) + y_3),
             x_4 + _sixth * (y_4 + 2.0 * (y_4 + y_4) + y_4),
@@ -336,7 +336,7 @@ def kinematic_rk4_step(_dt):
             y_3,
             y_4,
             y_5,
-            y_6]
+            y_6)
     return kinematic_rk4_step
 
 

@@ -142,7 +142,7 @@ def rk4_step(_dt):
         _k4_y_4 = _z2_4 - _z3_4
         _k4_y_5 = _z3_4 - _z4_4
         _k4_y_6 = _z4_4 - _z5_4
-        return [x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
             x_2 + _sixth * (y_2 + 2.0 * (_s2_y_2 + _s3_y_2) + _s4_y_2),
             x_3 + _sixth * (y_3 + 2.0 * (_s2_y_3 + _s3_y_3) + _s4_y_3),
             x_4 + _sixth * (y_4 + 2.0 * (_s2_y_4 + _s3_y_4) + _s4_y_4),
@@ -155,7 +155,7 @@ def rk4_step(_dt):
             y_4 + _sixth * (_k1_y_4 + 2.0 * (_k2_y_4 + _k3_y_4) + _k4_y_4),
             y_5 + _sixth * (_k1_y_5 + 2.0 * (_k2_y_5 + _k3_y_5) + _k4_y_5),
             y_6 + _sixth * (_k1_y_6 + 2.0 * (_k2_y_6 + _k3_y_6) + _k4_y_6),
-            y_7 + _sixth * (_z5 + 2.0 * (_z5_2 + _z5_3) + _z5_4)]
+            y_7 + _sixth * (_z5 + 2.0 * (_z5_2 + _z5_3) + _z5_4))
     return rk4_step
 
 
@@ -363,7 +363,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_7 = _h * (0.0012326388888888888 * _k1_y_7 + -0.0042527702905061394 * _z5_3 + 0.03697916666666667 * _z5_4 + -0.05086379716981132 * _z5_5 + 0.0419047619047619 * _z5_6 + -0.025 * _z5_7)
         _scaled = _e_y_7 / (_atol + _rtol * _max(abs(y_7), abs(_new_y_7)))
         _total += _scaled * _scaled
-        return [_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_x_6, _new_x_7, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7], [_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _k7_y_5, _k7_y_6, _z5_7], sqrt(_total / 14)
+        return (_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_x_6, _new_x_7, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7), (_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _k7_y_5, _k7_y_6, _z5_7), sqrt(_total / 14)
     return dopri5_pair
 
 
@@ -373,7 +373,7 @@ def kinematic_rk4_step(_dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         x_1, x_2, x_3, x_4, x_5, x_6, x_7, y_1, y_2, y_3, y_4, y_5, y_6, y_7 = _state
-        return [x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
             x_2 + _sixth * (y_2 + 2.0 * (y_2 + y_2) + y_2),
             x_3 + _sixth * (y_3 + 2.0 * (y_3 + y_3) + y_3),
             x_4 + _sixth * (y_4 + 2.0 * (y_4 + y_4) + y_4),
@@ -386,7 +386,7 @@ def kinematic_rk4_step(_dt):
             y_4,
             y_5,
             y_6,
-            y_7]
+            y_7)
     return kinematic_rk4_step
 
 

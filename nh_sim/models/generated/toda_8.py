@@ -158,7 +158,7 @@ def rk4_step(_dt):
         _k4_y_5 = _z3_4 - _z4_4
         _k4_y_6 = _z4_4 - _z5_4
         _k4_y_7 = _z5_4 - _z6_4
-        return [x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (_s2_y_1 + _s3_y_1) + _s4_y_1),
             x_2 + _sixth * (y_2 + 2.0 * (_s2_y_2 + _s3_y_2) + _s4_y_2),
             x_3 + _sixth * (y_3 + 2.0 * (_s2_y_3 + _s3_y_3) + _s4_y_3),
             x_4 + _sixth * (y_4 + 2.0 * (_s2_y_4 + _s3_y_4) + _s4_y_4),
@@ -173,7 +173,7 @@ def rk4_step(_dt):
             y_5 + _sixth * (_k1_y_5 + 2.0 * (_k2_y_5 + _k3_y_5) + _k4_y_5),
             y_6 + _sixth * (_k1_y_6 + 2.0 * (_k2_y_6 + _k3_y_6) + _k4_y_6),
             y_7 + _sixth * (_k1_y_7 + 2.0 * (_k2_y_7 + _k3_y_7) + _k4_y_7),
-            y_8 + _sixth * (_z6 + 2.0 * (_z6_2 + _z6_3) + _z6_4)]
+            y_8 + _sixth * (_z6 + 2.0 * (_z6_2 + _z6_3) + _z6_4))
     return rk4_step
 
 
@@ -411,7 +411,7 @@ def dopri5_pair(_rtol, _atol):
         _e_y_8 = _h * (0.0012326388888888888 * _k1_y_8 + -0.0042527702905061394 * _z6_3 + 0.03697916666666667 * _z6_4 + -0.05086379716981132 * _z6_5 + 0.0419047619047619 * _z6_6 + -0.025 * _z6_7)
         _scaled = _e_y_8 / (_atol + _rtol * _max(abs(y_8), abs(_new_y_8)))
         _total += _scaled * _scaled
-        return [_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_x_6, _new_x_7, _new_x_8, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7, _new_y_8], [_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7, _new_y_8, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _k7_y_5, _k7_y_6, _k7_y_7, _z6_7], sqrt(_total / 16)
+        return (_new_x_1, _new_x_2, _new_x_3, _new_x_4, _new_x_5, _new_x_6, _new_x_7, _new_x_8, _new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7, _new_y_8), (_new_y_1, _new_y_2, _new_y_3, _new_y_4, _new_y_5, _new_y_6, _new_y_7, _new_y_8, _k7_y_1, _k7_y_2, _k7_y_3, _k7_y_4, _k7_y_5, _k7_y_6, _k7_y_7, _z6_7), sqrt(_total / 16)
     return dopri5_pair
 
 
@@ -421,7 +421,7 @@ def kinematic_rk4_step(_dt):
     _sixth = _dt / 6.0
     def kinematic_rk4_step(t, _state, _inputs):
         x_1, x_2, x_3, x_4, x_5, x_6, x_7, x_8, y_1, y_2, y_3, y_4, y_5, y_6, y_7, y_8 = _state
-        return [x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
+        return (x_1 + _sixth * (y_1 + 2.0 * (y_1 + y_1) + y_1),
             x_2 + _sixth * (y_2 + 2.0 * (y_2 + y_2) + y_2),
             x_3 + _sixth * (y_3 + 2.0 * (y_3 + y_3) + y_3),
             x_4 + _sixth * (y_4 + 2.0 * (y_4 + y_4) + y_4),
@@ -436,7 +436,7 @@ def kinematic_rk4_step(_dt):
             y_5,
             y_6,
             y_7,
-            y_8]
+            y_8)
     return kinematic_rk4_step
 
 

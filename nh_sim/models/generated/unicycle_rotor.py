@@ -211,7 +211,7 @@ def rk4_step(mass, radius, inertia_axle, inertia_diameter, rotor_inertia, gravit
         _k4_chi_dot = _z26_4*_z6
         _k4_psi_dot = _z10*(_z21_4*_z28_4*_z9 + _z27_4)
         _k4_phi_dot = _z19*_z28_4
-        return [theta + _sixth * (theta_dot + 2.0 * (_s2_theta_dot + _s3_theta_dot) + _s4_theta_dot),
+        return (theta + _sixth * (theta_dot + 2.0 * (_s2_theta_dot + _s3_theta_dot) + _s4_theta_dot),
             chi + _sixth * (chi_dot + 2.0 * (_s2_chi_dot + _s3_chi_dot) + _s4_chi_dot),
             psi + _sixth * (psi_dot + 2.0 * (_s2_psi_dot + _s3_psi_dot) + _s4_psi_dot),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s3_phi_dot) + _s4_phi_dot),
@@ -220,7 +220,7 @@ def rk4_step(mass, radius, inertia_axle, inertia_diameter, rotor_inertia, gravit
             theta_dot + _sixth * (_k1_theta_dot + 2.0 * (_k2_theta_dot + _k3_theta_dot) + _k4_theta_dot),
             chi_dot + _sixth * (_k1_chi_dot + 2.0 * (_k2_chi_dot + _k3_chi_dot) + _k4_chi_dot),
             psi_dot + _sixth * (_k1_psi_dot + 2.0 * (_k2_psi_dot + _k3_psi_dot) + _k4_psi_dot),
-            phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot)]
+            phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot))
     return rk4_step
 
 
@@ -415,7 +415,7 @@ def dopri5_pair(mass, radius, inertia_axle, inertia_diameter, rotor_inertia, gra
         _e_phi_dot = _h * (0.0012326388888888888 * _k1_phi_dot + -0.0042527702905061394 * _k3_phi_dot + 0.03697916666666667 * _k4_phi_dot + -0.05086379716981132 * _k5_phi_dot + 0.0419047619047619 * _k6_phi_dot + -0.025 * _k7_phi_dot)
         _scaled = _e_phi_dot / (_atol + _rtol * _max(abs(phi_dot), abs(_new_phi_dot)))
         _total += _scaled * _scaled
-        return [_new_theta, _new_chi, _new_psi, _new_phi, _new_x, _new_y, _new_theta_dot, _new_chi_dot, _new_psi_dot, _new_phi_dot], [_new_theta_dot, _new_chi_dot, _new_psi_dot, _new_phi_dot, _k7_x, _k7_y, _k7_theta_dot, _k7_chi_dot, _k7_psi_dot, _k7_phi_dot], sqrt(_total / 10)
+        return (_new_theta, _new_chi, _new_psi, _new_phi, _new_x, _new_y, _new_theta_dot, _new_chi_dot, _new_psi_dot, _new_phi_dot), (_new_theta_dot, _new_chi_dot, _new_psi_dot, _new_phi_dot, _k7_x, _k7_y, _k7_theta_dot, _k7_chi_dot, _k7_psi_dot, _k7_phi_dot), sqrt(_total / 10)
     return dopri5_pair
 
 
@@ -435,7 +435,7 @@ def kinematic_rk4_step(mass, radius, inertia_axle, inertia_diameter, rotor_inert
         _s4_phi = phi + _dt * phi_dot
         _k4_x = _z0*cos(_s4_phi)
         _k4_y = _z0*sin(_s4_phi)
-        return [theta + _sixth * (theta_dot + 2.0 * (theta_dot + theta_dot) + theta_dot),
+        return (theta + _sixth * (theta_dot + 2.0 * (theta_dot + theta_dot) + theta_dot),
             chi + _sixth * (chi_dot + 2.0 * (chi_dot + chi_dot) + chi_dot),
             psi + _sixth * (psi_dot + 2.0 * (psi_dot + psi_dot) + psi_dot),
             phi + _sixth * (phi_dot + 2.0 * (phi_dot + phi_dot) + phi_dot),
@@ -444,7 +444,7 @@ def kinematic_rk4_step(mass, radius, inertia_axle, inertia_diameter, rotor_inert
             theta_dot,
             chi_dot,
             psi_dot,
-            phi_dot]
+            phi_dot)
     return kinematic_rk4_step
 
 

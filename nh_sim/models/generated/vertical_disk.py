@@ -83,12 +83,12 @@ def rk4_step(mass, radius, inertia_axle, inertia_diameter, _dt):
         _z2_4 = R*_s4_theta_dot
         _k4_x = _z2_4*cos(_s4_phi)
         _k4_y = _z2_4*sin(_s4_phi)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k3_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k3_y) + _k4_y),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s2_phi_dot) + _s4_phi_dot),
             theta + _sixth * (theta_dot + 2.0 * (_s2_theta_dot + _s2_theta_dot) + _s4_theta_dot),
             phi_dot + _dt * _k_phi_dot,
-            theta_dot + _dt * _k_theta_dot]
+            theta_dot + _dt * _k_theta_dot)
     return rk4_step
 
 
@@ -158,7 +158,7 @@ def dopri5_pair(mass, radius, inertia_axle, inertia_diameter, _rtol, _atol):
         _e_theta = _h * (0.0012326388888888888 * _k1_theta + -0.0042527702905061394 * _s3_theta_dot + 0.03697916666666667 * _s4_theta_dot + -0.05086379716981132 * _s5_theta_dot + 0.0419047619047619 * _s6_theta_dot + -0.025 * _new_theta_dot)
         _scaled = _e_theta / (_atol + _rtol * _max(abs(theta), abs(_new_theta)))
         _total += _scaled * _scaled
-        return [_new_x, _new_y, _new_phi, _new_theta, _new_phi_dot, _new_theta_dot], [_k7_x, _k7_y, _new_phi_dot, _new_theta_dot, _k_phi_dot, _k_theta_dot], sqrt(_total / 6)
+        return (_new_x, _new_y, _new_phi, _new_theta, _new_phi_dot, _new_theta_dot), (_k7_x, _k7_y, _new_phi_dot, _new_theta_dot, _k_phi_dot, _k_theta_dot), sqrt(_total / 6)
     return dopri5_pair
 
 
@@ -178,12 +178,12 @@ def kinematic_rk4_step(mass, radius, inertia_axle, inertia_diameter, _dt):
         _s4_phi = phi + _dt * phi_dot
         _k4_x = _z0*cos(_s4_phi)
         _k4_y = _z0*sin(_s4_phi)
-        return [x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
+        return (x + _sixth * (_k1_x + 2.0 * (_k2_x + _k2_x) + _k4_x),
             y + _sixth * (_k1_y + 2.0 * (_k2_y + _k2_y) + _k4_y),
             phi + _sixth * (phi_dot + 2.0 * (phi_dot + phi_dot) + phi_dot),
             theta + _sixth * (theta_dot + 2.0 * (theta_dot + theta_dot) + theta_dot),
             phi_dot,
-            theta_dot]
+            theta_dot)
     return kinematic_rk4_step
 
 

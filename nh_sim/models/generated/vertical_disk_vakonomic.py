@@ -197,7 +197,7 @@ def rk4_step(mass, radius, inertia_axle, inertia_diameter, _dt):
         _k4_theta_dot = _z10*(_z24*_z38_4 + _z35_4*_z8 + _z9)
         _k4_multiplier0 = _z10*(_z11*_z28_4 + _z12*_z33_4 + _z13*_z31_4 + _z26*_z36_4)
         _k4_multiplier1 = _z23*(_z15*_z29_4 + _z16*_z37_4 + _z17*_z39_4 + _z17*_z40_4)
-        return [x + _sixth * (x_dot + 2.0 * (_s2_x_dot + _s3_x_dot) + _s4_x_dot),
+        return (x + _sixth * (x_dot + 2.0 * (_s2_x_dot + _s3_x_dot) + _s4_x_dot),
             y + _sixth * (y_dot + 2.0 * (_s2_y_dot + _s3_y_dot) + _s4_y_dot),
             phi + _sixth * (phi_dot + 2.0 * (_s2_phi_dot + _s3_phi_dot) + _s4_phi_dot),
             theta + _sixth * (theta_dot + 2.0 * (_s2_theta_dot + _s3_theta_dot) + _s4_theta_dot),
@@ -206,7 +206,7 @@ def rk4_step(mass, radius, inertia_axle, inertia_diameter, _dt):
             phi_dot + _sixth * (_k1_phi_dot + 2.0 * (_k2_phi_dot + _k3_phi_dot) + _k4_phi_dot),
             theta_dot + _sixth * (_k1_theta_dot + 2.0 * (_k2_theta_dot + _k3_theta_dot) + _k4_theta_dot),
             multiplier0 + _sixth * (_k1_multiplier0 + 2.0 * (_k2_multiplier0 + _k3_multiplier0) + _k4_multiplier0),
-            multiplier1 + _sixth * (_k1_multiplier1 + 2.0 * (_k2_multiplier1 + _k3_multiplier1) + _k4_multiplier1)]
+            multiplier1 + _sixth * (_k1_multiplier1 + 2.0 * (_k2_multiplier1 + _k3_multiplier1) + _k4_multiplier1))
     return rk4_step
 
 

@@ -1,0 +1,63 @@
+"""Machine code for the hot loops, where numba is installed (the ``fast`` extra).
+
+Decided at each :func:`compiled` call (a simulation's ``compile``): the generated fused
+steps and the integrators' loops are compiled when the environment's ``NH_SIM_COMPILE``
+is not ``'0'`` and numba imports (it is imported then, not before: 1–3 s); otherwise
+:func:`compiled` returns its function unchanged, so the same Python source runs
+interpreted with the card's dependency set alone. The source is written for both:
+scalar floats, tuples (a list handed to or returned from compiled code is "reflected",
+converted element by element at every call: 30 µs against 0.3 µs for a tuple, measured
+on the vertical disk's step) and ``math``.
+
+Compiling is asked for, not automatic: a model marks the functions numba compiles
+unchanged (:func:`compilable`: the generated fused steps, the integrators' loops) and a
+:class:`~nh_sim.simulation.Simulation` replaces its stepper by the compiled one only when
+:meth:`~nh_sim.simulation.Simulation.compile` is called (the simulator node does, at
+start: a long run). The generated closures hold their parameter values as constants, so
+every model (every parameter set) is compiled anew, 0.2–1 s each (doc/building.md): a
+test that builds hundreds of models and steps each a few hundred times would spend its
+time compiling.
+
+Compiled code lives in memory only: there is no on-disk cache (numba's holds pickles,
+so a cache file planted where it looks would run as code). Numba's arithmetic is IEEE
+like CPython's (no fast-math), and its default error model raises ZeroDivisionError as
+Python does; a domain error or an overflow in ``math`` gives a NaN or an infinity
+instead of ValueError or OverflowError, so a compiled step that ends non-finite is
+taken again interpreted for the fault it reports (nh_sim.simulation).
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+
+
+@functools.cache
+def _numba():
+    """The numba module, or None where it is missing."""
+    try:
+        import numba
+    except ImportError:
+        return None
+    return numba
+
+
+def enabled() -> bool:
+    """Whether :func:`compiled` compiles now: ``NH_SIM_COMPILE`` is not ``'0'`` and numba
+    is installed."""
+    return os.environ.get('NH_SIM_COMPILE', '1') != '0' and _numba() is not None
+
+
+def compilable(function):
+    """``function`` itself, marked as one numba compiles unchanged."""
+    function.compilable = True
+    return function
+
+
+def compiled(function):
+    """``function`` compiled to machine code at its first call (numba's ``njit``, no
+    on-disk cache), if it is :func:`compilable` and compiling is :func:`enabled`; else
+    ``function`` itself."""
+    if not getattr(function, 'compilable', False) or not enabled():
+        return function
+    return _numba().njit(function, cache=False)
