@@ -51,6 +51,8 @@ class FleetSimulation:
         self.faults[i] = None
         self._frozen[i] = False
 
+    stepping = 'interpreted'  # numpy over the batch (Simulation.stepping)
+
     def advance(self, n: int) -> None:
         """``n`` calls of :meth:`step` (as :meth:`nh_sim.simulation.Simulation.advance`)."""
         for _ in range(n):

@@ -140,6 +140,12 @@ class Simulation:
                 self._control.carry_on(previous)
         return self
 
+    @property
+    def stepping(self) -> str:
+        """'compiled' where the steps between publish instants run as machine code
+        (:meth:`compile`), else 'interpreted'."""
+        return 'interpreted' if self._fallback is None else 'compiled'
+
     def _warm_up(self) -> None:
         """Compile the steps by a call on the current state, its result dropped."""
         x, u, t = self._values, self._inputs, self.mode_time

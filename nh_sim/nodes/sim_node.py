@@ -630,6 +630,7 @@ class SimNode(GuardedNode):
             'dropped_steps': str(self._pacer.dropped_steps),
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),
+            'stepping': self._sim.stepping,
         } | self._extra_diagnostics()
         stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
