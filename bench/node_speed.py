@@ -4,8 +4,9 @@
    ``real_time_factor: 0`` with ``/clock`` (``publish_clock: true``, lock-step off),
    seen by one subscriber process (a plain rclpy node, as a controller or a recorder
    is) on each of odom, joint_states and /clock: the real-time factor the node reports
-   on /diagnostics, beside the in-process ``Simulation`` of the same model and step
-   (stepping alone), and, measured in the same run, the publish ceiling: a bare rclpy
+   on /diagnostics, stepping interpreted and compiled (``NH_SIM_COMPILE`` 0 and 1,
+   nh_sim.compiled), beside the in-process ``Simulation`` of the same model and step
+   (stepping alone, a publish period an ``advance``, interpreted and compiled), and, measured in the same run, the publish ceiling: a bare rclpy
    process publishing odom + joint_states + /clock in a loop to the same kind of
    subscriber, as messages and as pre-serialised CDR bytes (periods/s, and the
    real-time factor at 50 Hz). Beside each wall-clock figure the simulated seconds per
@@ -141,20 +142,25 @@ def publish_ceiling(ns, form, seconds=5.0):
         subscriber.stop()
 
 
-def stepping_rate(model, executable):
-    """Simulated seconds per CPU second of the in-process ``Simulation`` (stepping alone)
-    at the shipped config's mode, step and integrator."""
+def stepping_rate(model, executable, compiled):
+    """Simulated seconds per CPU second of the in-process ``Simulation`` (stepping alone,
+    a publish period an ``advance`` as the node does) at the shipped config's mode, step
+    and integrator, ``compiled`` or interpreted (NH_SIM_COMPILE: the node's choice)."""
     shipped = shipped_config(executable)
     mode = shipped.get('mode', model.modes[0])
+    rate = shipped.get('publish_rate', PUBLISH_RATE)
     sim = Simulation.as_node(model, mode, shipped.get('initial_state'),
                              integrator=shipped.get('integrator'), dt=shipped.get('dt', 1e-3),
-                             publish_rate=shipped.get('publish_rate', PUBLISH_RATE),
-                             tolerance=shipped.get('tolerance'))
+                             publish_rate=rate, tolerance=shipped.get('tolerance'))
+    if compiled:
+        os.environ['NH_SIM_COMPILE'] = '1'
+        sim.compile()
+    period = max(1, round(1.0 / (rate * sim.dt)))
     start, steps = time.process_time(), 0
     while time.process_time() - start < 1.0:
-        for _ in range(50):
-            sim.step()
-        steps += 50
+        for _ in range(5):
+            sim.advance(period)
+        steps += 5 * period
     return steps * sim.dt / (time.process_time() - start)
 
 
@@ -205,7 +211,8 @@ def node_rate(node, executable):
 
 def rates_of(node, executable, compare):
     """node_rate of ``executable`` from the checkout ``compare`` (its ``nh_sim`` first on
-    PYTHONPATH), if given, then from this one: interleaved, so both see the same load."""
+    PYTHONPATH), if given, then from this one interpreted and compiled (NH_SIM_COMPILE 0,
+    1): interleaved, so all see the same load."""
     rates = []
     if compare:
         os.environ['PYTHONPATH'] = compare
@@ -213,28 +220,34 @@ def rates_of(node, executable, compare):
             rates.append(node_rate(node, executable))
         finally:
             os.environ.pop('PYTHONPATH')
-    return rates + [node_rate(node, executable)]
+    for flag in ('0', '1'):
+        os.environ['NH_SIM_COMPILE'] = flag
+        rates.append(node_rate(node, executable))
+    return rates
 
 
 def fastest(node, only=None, compare=None):
     rows = [(executable, rates_of(node, executable, compare),
-             stepping_rate(model_class(), executable))
+             [stepping_rate(model_class(), executable, compiled) for compiled in (False, True)])
             for executable, model_class in SIMULATORS.items()
             if not only or executable in only]
     ceilings = {form: publish_ceiling('/bench_ceiling', form) for form in ('messages', 'bytes')}
-    runs = ['before: ', 'after: '] if compare else ['']
+    runs = ['before: ', 'interpreted: ', 'compiled: '] if compare else \
+        ['interpreted: ', 'compiled: ']
     print('| simulator (shipped config, rtf 0, /clock, 3 subscribers) | '
           + ' | '.join(f'{run}rtf | per CPU s' for run in runs)
-          + ' | in-process Simulation (CPU) | per CPU s / in-process |')
-    print('|---|' + '---|---|' * len(runs) + '---|---|')
-    for executable, rates, ceiling in rows:
+          + ' | in-process Simulation (CPU): interpreted | compiled | compiled / interpreted |'
+          + ' node per CPU s / in-process, compiled |')
+    print('|---|' + '---|---|' * len(runs) + '---|---|---|---|')
+    for executable, rates, (interpreted, compiled) in rows:
         print(f'| {executable} | ' + ' | '.join(f'{rtf:.0f} | {per_cpu:.0f}'
                                                  for rtf, per_cpu in rates)
-              + f' | {ceiling:.0f} | {rates[-1][1] / ceiling:.2f} |')
+              + f' | {interpreted:.0f} | {compiled:.0f} | {compiled / interpreted:.2f}'
+              + f' | {rates[-1][1] / compiled:.2f} |')
     for form, (periods, per_cpu) in ceilings.items():
         print(f'| publish ceiling, odom + joint_states + /clock as {form} | '
               + '| | ' * (len(runs) - 1)
-              + f'{periods / PUBLISH_RATE:.0f} | {per_cpu / PUBLISH_RATE:.0f} | | |')
+              + f'{periods / PUBLISH_RATE:.0f} | {per_cpu / PUBLISH_RATE:.0f} | | | | |')
 
 
 def latency(node, trials):
