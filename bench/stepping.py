@@ -15,11 +15,14 @@ For each model, 20 s of free motion at dt = 1 ms:
   the loosest tolerance that reaches our RK4's final error, and at the default tolerance
   (its final error), as CPU time against RK4's ``Simulation.step`` over the same 20 s;
 - for the disk and the sleigh, a discrete Lagrange--d'Alembert step against an RK4
-  step (both ``Simulation.step``, with the generated terms).
+  step (both ``Simulation.step``, with the generated terms);
+- compiled against interpreted (nh_sim.compiled, numba): RK4 at 1 ms, 20 steps (a
+  publish period at 50 Hz) an ``advance``, and one ``step`` at a time, each compiled
+  and interpreted (``--compiled``: this table alone).
 Every time is this process's CPU time, the least of 5 interleaved runs, printed as
 a ratio to one measured in the same run.
 
-    ./dev bench stepping [ModelClass ...]   # all, or only these
+    ./dev bench stepping [--compiled] [ModelClass ...]   # all, or only these
 """
 
 from __future__ import annotations
@@ -153,8 +156,45 @@ def solve_ivp_row(model, x0, target_error, reference):
     return result
 
 
+def stepping_seconds(sim, x0, period):
+    """CPU s of 20 s of ``sim`` (RK4 at 1 ms) from x0, ``period`` steps an ``advance``."""
+    sim.reset(x0)
+    start = clock()
+    for _ in range(STEPS // period):
+        sim.advance(period)
+    return clock() - start
+
+
+def compiled_table(cases) -> None:
+    import os
+    os.environ.setdefault('NH_SIM_COMPILE', '1')
+    print('| model | stepping | interpreted, advance(20) (steps/s) | compiled, advance(20) '
+          '(steps/s) | compiled / interpreted | interpreted, step (steps/s) | compiled, '
+          'step (steps/s) | compiled / interpreted |')
+    print('|---|---|---|---|---|---|---|---|')
+    for model, _, x0 in cases:
+        x0 = np.array(x0, dtype=float)
+        sims = {False: Simulation(model, 'dynamic', DT, x0),
+                True: Simulation(model, 'dynamic', DT, x0).compile()}  # (compiled once)
+        best = {}
+        for _ in range(REPEATS):
+            for key in ((False, 20), (True, 20), (False, 1), (True, 1)):
+                best[key] = min(best.get(key, math.inf),
+                                stepping_seconds(sims[key[0]], x0, key[1]))
+        stepping = sims[True].stepping
+        rate = {key: STEPS / seconds for key, seconds in best.items()}
+        print(f'| {type(model).__name__} | {stepping} | {rate[False, 20]:,.0f} | '
+              f'{rate[True, 20]:,.0f} | {rate[True, 20] / rate[False, 20]:.1f} | '
+              f'{rate[False, 1]:,.0f} | {rate[True, 1]:,.0f} | '
+              f'{rate[True, 1] / rate[False, 1]:.1f} |', flush=True)
+
+
 def main(argv) -> None:
+    only_compiled = '--compiled' in argv
+    argv = [name for name in argv if name != '--compiled']
     cases = [case for case in CASES if not argv or type(case[0]).__name__ in argv]
+    if only_compiled:
+        return compiled_table(cases)
     print(f'# {platform.node()} {platform.machine()}, Python {platform.python_version()}, '
           f'numpy {np.__version__}; 20 s of free motion at dt = 1 ms')
     print('| model | Simulation.step (steps/s) | before (steps/s) | speed-up | floor (steps/s) '
@@ -196,6 +236,8 @@ def main(argv) -> None:
             rk4 = min(rk4, simulation_seconds(model, np.array(x0, dtype=float), steps)[0])
         print(f'| {type(model).__name__} | {steps / dla:,.0f} | {steps / rk4:,.0f} | '
               f'{dla / rk4:.1f} |')
+    print()
+    compiled_table(cases)
 
 
 if __name__ == '__main__':

@@ -14,12 +14,13 @@ unchanged (:func:`compilable`: the generated fused steps, the integrators' loops
 :class:`~nh_sim.simulation.Simulation` replaces its stepper by the compiled one only when
 :meth:`~nh_sim.simulation.Simulation.compile` is called (the simulator node does, at
 start: a long run). The generated closures hold their parameter values as constants, so
-every model (every parameter set) is compiled anew, 0.2–1 s each (doc/building.md): a
-test that builds hundreds of models and steps each a few hundred times would spend its
-time compiling.
+every model (every parameter set) is compiled anew, 0.3–1.4 s of CPU each
+(bench/compiling.py, doc/building.md): a test that builds hundreds of models and steps
+each a few hundred times would spend its time compiling.
 
-Compiled code lives in memory only: there is no on-disk cache (numba's holds pickles,
-so a cache file planted where it looks would run as code). Numba's arithmetic is IEEE
+Compiled code lives in memory only: there is no on-disk cache (``cache=False``: numba's
+holds pickles, so a cache file planted where it looks would run as code; compiling at
+start costs about a second, test/test_compiled.py plants one). Numba's arithmetic is IEEE
 like CPython's (no fast-math), and its default error model raises ZeroDivisionError as
 Python does; a domain error or an overflow in ``math`` gives a NaN or an infinity
 instead of ValueError or OverflowError, so a compiled step that ends non-finite is
@@ -46,6 +47,12 @@ def enabled() -> bool:
     """Whether :func:`compiled` compiles now: ``NH_SIM_COMPILE`` is not ``'0'`` and numba
     is installed."""
     return os.environ.get('NH_SIM_COMPILE', '1') != '0' and _numba() is not None
+
+
+def compile_errors() -> tuple:
+    """The exceptions numba raises for a function it cannot compile (none without it)."""
+    numba = _numba()
+    return (numba.core.errors.NumbaError,) if numba is not None else ()
 
 
 def compilable(function):

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from nh_sim.compiled import compiled
+from nh_sim.compiled import compile_errors, compiled
 from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.integrators import (DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl,
                                 controlled_steps, fixed_steps, tolerance_problem)
@@ -66,6 +66,7 @@ class Simulation:
         self.tolerance = tuple(float(v) for v in tolerance)
         self.steps = 0
         self._compiling = False
+        self.compile_problem = None  # why compile() left the steps interpreted
         self.model = model
         self.command = np.zeros(len(model.command_names(mode)))
         self.reset(model.default_state() if initial_state is None else initial_state)
@@ -118,7 +119,7 @@ class Simulation:
             self._steps = None
         else:
             step = model.stepper(self.mode, self.dt)
-            self._stepper = step if self.integrator == 'dla' else machine(step)  # (unused)
+            self._stepper = step if self.integrator == 'dla' else machine(step)  # (dla: unused)
             self._fallback = None if self._stepper is step else step
             # n steps in one call where nothing acts between them (no constrain, no fault)
             self._steps = machine(fixed_steps(self._stepper)) if self.integrator == 'rk4' \
@@ -130,7 +131,7 @@ class Simulation:
         """Step by machine code from now on where the model's steps are compilable and
         compiling is on (:mod:`nh_sim.compiled`): the same trajectory as interpreted (the
         same arithmetic). They compile now, by a call on the current state whose result
-        is dropped (0.2–5 s, doc/building.md), and again for every new model
+        is dropped (0.3–1.4 s of CPU, doc/building.md), and again for every new model
         (parameters)."""
         if not self._compiling:
             self._compiling = True
@@ -147,7 +148,9 @@ class Simulation:
         return 'interpreted' if self._fallback is None else 'compiled'
 
     def _warm_up(self) -> None:
-        """Compile the steps by a call on the current state, its result dropped."""
+        """Compile the steps by a call on the current state, its result dropped; where
+        numba cannot compile them (a system file's equations it cannot type), they stay
+        interpreted and ``compile_problem`` says why."""
         x, u, t = self._values, self._inputs, self.mode_time
         try:
             if self.integrator in ERROR_CONTROLLED:
@@ -160,6 +163,9 @@ class Simulation:
                 self._stepper(t, x, u)
         except (ArithmeticError, ValueError):  # compiled all the same; a step will say
             pass
+        except compile_errors() as error:
+            self._compiling, self.compile_problem = False, str(error).splitlines()[0]
+            self._build_steppers()
 
     @property
     def time(self) -> float:

@@ -6,7 +6,7 @@ discovery traffic reaches the external network. ``NH_SIM_TEST_DOMAIN_ID`` choose
 the domain instead (for runs side by side that must not meet). Under pytest-xdist
 (``-n 2``, the default in pytest.ini; ``-n 3`` works the same) worker k runs in domain base + 10 k, so the
 workers' nodes never meet either: with ``NH_SIM_TEST_DOMAIN_ID=52``, domains 52, 62, 72.
-Stepping is interpreted (``NH_SIM_COMPILE=0``) but in test/test_compiled.py.
+Stepping is interpreted (``NH_SIM_COMPILE=0`` unless set) but in test/test_compiled.py.
 """
 
 import os
@@ -20,10 +20,11 @@ WORKER = int(os.environ.get('PYTEST_XDIST_WORKER', 'gw0').removeprefix('gw'))
 os.environ['ROS_DOMAIN_ID'] = str(int(BASE) + 10 * WORKER)
 os.environ.pop('ROS_STATIC_PEERS', None)
 os.environ.setdefault('RCUTILS_LOGGING_BUFFERED_STREAM', '0')
-# interpreted stepping in this process and every node it starts: compiling a model costs
-# seconds (doc/building.md) and the suite starts hundreds; test/test_compiled.py turns
-# it on where it checks the compiled path (NH_SIM_COMPILE=1 there)
-os.environ['NH_SIM_COMPILE'] = '0'
+# interpreted stepping in this process and every node it starts, unless asked for
+# (NH_SIM_COMPILE=1 ./dev test ...): compiling a model costs 0.3-1.4 s of CPU
+# (bench/compiling.py) and the suite starts hundreds; test/test_compiled.py turns it on
+# where it checks the compiled path
+os.environ.setdefault('NH_SIM_COMPILE', '0')
 
 import pytest  # noqa: E402
 

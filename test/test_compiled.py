@@ -131,7 +131,7 @@ def sleighs():
     loop over an interval) and rk4 (a period of fixed steps in one call), each stepping
     compiled and interpreted."""
     import os
-    processes = {}
+    processes, before = {}, os.environ['NH_SIM_COMPILE']
     for integrator in ('dopri5', 'rk4'):
         for stepping, flag in (('compiled', '1'), ('interpreted', '0')):
             os.environ['NH_SIM_COMPILE'] = flag  # inherited by the process only
@@ -141,7 +141,7 @@ def sleighs():
                     '-r', f'__ns:=/test_{integrator}_{stepping}', '-p', 'paused:=true',
                     '-p', f'integrator:={integrator}')
             finally:
-                os.environ['NH_SIM_COMPILE'] = '0'
+                os.environ['NH_SIM_COMPILE'] = before
     yield processes
     codes = stop_all(processes.values())
     assert codes == [0] * len(codes), codes

@@ -442,10 +442,14 @@ class SimNode(GuardedNode):
 
     def _build_simulation(self, values):
         try:
-            return Simulation(self._model, self._mode, self._dt, self._initial_state,
-                              values['integrator'], values['tolerance']).compile()
+            sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
+                             values['integrator'], values['tolerance']).compile()
         except ValueError as error:
             raise ParameterError('integrator', str(error)) from None
+        if sim.compile_problem is not None:  # (nh_sim.compiled)
+            self.get_logger().warning(f'stepping interpreted: numba cannot compile the '
+                                      f'steps ({sim.compile_problem})')
+        return sim
 
     @property
     def sim_time(self) -> float:
