@@ -44,7 +44,9 @@ class Simulation:
     With ``integrator='dopri5'`` (or ``'dop853'``) each :meth:`step` covers ``dt`` (the
     node's publish period, where commands change) by as many Dormand–Prince steps as
     ``tolerance`` = (relative, absolute) needs, landing exactly on its end; the model's
-    ``constrain`` acts after every accepted one."""
+    ``constrain`` acts after every accepted one. :meth:`compile` has the steps run as
+    machine code where numba is installed (:mod:`nh_sim.compiled`, doc/building.md), the
+    same trajectory bitwise; :meth:`advance` takes a publish period of steps in one call."""
 
     def __init__(self, model: Model, mode: str, dt: float, initial_state=None,
                  integrator: str = 'rk4', tolerance=DEFAULT_TOLERANCE) -> None:
