@@ -17,6 +17,8 @@ from nh_sim.models.base import Model
 class FleetSimulation:
     """N copies of ``model`` in ``mode`` stepped together by ``dt``."""
 
+    stepping = 'interpreted'  # numpy over the batch, not compiled (Simulation.stepping)
+
     def __init__(self, model: Model, mode: str, dt: float, initial_states) -> None:
         if not model.batchable:
             raise ValueError(f'{type(model).__name__} cannot be stepped as a batch')
@@ -50,8 +52,6 @@ class FleetSimulation:
         self.states[:, i] = self.model.constrain(self.mode, 0.0, state, self.commands[:, i])
         self.faults[i] = None
         self._frozen[i] = False
-
-    stepping = 'interpreted'  # numpy over the batch (Simulation.stepping)
 
     def advance(self, n: int) -> None:
         """``n`` calls of :meth:`step` (as :meth:`nh_sim.simulation.Simulation.advance`)."""
