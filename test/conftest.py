@@ -22,7 +22,9 @@ os.environ.pop('ROS_STATIC_PEERS', None)
 os.environ.setdefault('RCUTILS_LOGGING_BUFFERED_STREAM', '0')
 # interpreted stepping in this process and every node it starts, unless asked for
 # (NH_SIM_COMPILE=1 ./dev test ...): compiling a model costs 0.3-1.4 s of CPU
-# (bench/compiling.py) and the suite starts hundreds; test/test_compiled.py turns it on
+# (bench/compiling.py) and the suite starts hundreds (test_user_starts, 24 Dec, load
+# average 55-70: passes in 254 s interpreted; compiled its 19 nodes at once missed the
+# 60 s wait for diagnostics in all 3 cases, 941 s); test/test_compiled.py turns it on
 # where it checks the compiled path
 os.environ.setdefault('NH_SIM_COMPILE', '0')
 
