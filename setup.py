@@ -14,6 +14,8 @@ declared = ['sympy']  # declared_sim derives a system file's equations at run ti
 # theme rosdoc2 uses, MathJax bundled (the site renders its math without a network)
 docs = ['sphinx', 'myst-parser', 'sphinx-rtd-theme', 'sphinx-mathjax-offline', *declared]
 peers = ['bicycleparameters']  # the Whipple bicycle's own linear model, a test oracle
+# the equations and integrators compiled to machine code (nh_sim.compiled; optional)
+fast = ['numba']
 
 setup(
     name=package_name,
@@ -32,9 +34,10 @@ setup(
         'record': record,
         'declared': declared,
         'docs': docs,
+        'fast': fast,
         # pytest-xdist: two workers (pytest.ini); pytest-randomly: random order, seed printed
         'test': ['hypothesis', 'pytest', 'pytest-xdist', 'pytest-randomly', *declared,
-                 'colcon-common-extensions', *record, *docs, *peers],
+                 'colcon-common-extensions', *record, *docs, *peers, *fast],
         'plot': ['matplotlib'],
     },
     zip_safe=True,

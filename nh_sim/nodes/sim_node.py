@@ -454,10 +454,14 @@ class SimNode(GuardedNode):
 
     def _build_simulation(self, values):
         try:
-            return Simulation(self._model, self._mode, self._dt, self._initial_state,
-                              values['integrator'], values['tolerance'])
+            sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
+                             values['integrator'], values['tolerance']).compile()
         except ValueError as error:
             raise ParameterError('integrator', str(error)) from None
+        if sim.compile_problem is not None:  # (nh_sim.compiled)
+            self.get_logger().warning(f'stepping interpreted: numba cannot compile the '
+                                      f'steps ({sim.compile_problem})')
+        return sim
 
     @property
     def sim_time(self) -> float:
@@ -507,8 +511,7 @@ class SimNode(GuardedNode):
         taking each vehicle's next waiting command, if ``take_commands``)."""
         sim, period = self._sim, self._steps_per_publish
         while sim.steps < target and self.context.ok():
-            for _ in range(min(target, (sim.steps // period + 1) * period) - sim.steps):
-                sim.step()
+            sim.advance(min(target, (sim.steps // period + 1) * period) - sim.steps)
             if sim.steps % period == 0:
                 for vehicle in self._vehicles:
                     vehicle.follow_plan(self.sim_time)
@@ -644,6 +647,7 @@ class SimNode(GuardedNode):
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),
             'warnings': self.warning_text,
+            'stepping': self._sim.stepping,
         } | self._extra_diagnostics()
         stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
