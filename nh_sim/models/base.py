@@ -321,6 +321,13 @@ class Model:
         kinematic velocities set, joint limits enforced, prescribed shapes imposed."""
         return self.kinematic_state(x, command) if mode == 'kinematic' else x
 
+    def clipped(self, mode: str, command: np.ndarray) -> tuple[np.ndarray, str | None]:
+        """(the command of ``mode`` the model realises, the name of the limit that clipped
+        it, or None): a command past a limit (the car's steering angle) is taken at the
+        limit, and the simulator counts which limit on ``/diagnostics``. Unclipped by
+        default."""
+        return command, None
+
     def fault(self, x: np.ndarray) -> str | None:
         """Why the simulation cannot go on from ``x`` (e.g. a fall), or None."""
         return None

@@ -144,6 +144,7 @@ class VehicleTopics:
         self.command_time = 0.0
         self.timed_out = True
         self.rejected = Counter()
+        self.clipped = Counter()  # (topic, limit): commands taken at a model's limit
         self.accepted = 0
         self.accepted_plans = 0
         self._plan = None        # the effort plan followed (nh_sim.effort_plan), if any
@@ -192,6 +193,8 @@ class VehicleTopics:
             self._node.get_logger().warning(f'rejected {self.prefix}{topic}: {reason}',
                                             throttle_duration_sec=1.0)
             return
+        if plan is None:
+            command = self._clip(topic, command)
         self.accepted += 1
         self._plan = plan
         self._set(command)
@@ -200,6 +203,16 @@ class VehicleTopics:
             self.command_time = max(self.command_time, plan.end_ns * 1e-9)
         self.timed_out = False
         self._node.command_received(self)
+
+    def _clip(self, topic: str, command):
+        """The command the model realises (:meth:`~nh_sim.models.base.Model.clipped`);
+        a command past a limit is counted under that limit and logged."""
+        command, limit = self._node.model.clipped(self._node.mode, command)
+        if limit is not None:
+            self.clipped[topic, limit] += 1
+            self._node.get_logger().warning(f'{self.prefix}{topic} clipped at {limit}',
+                                            throttle_duration_sec=1.0)
+        return command
 
     def _set(self, command) -> None:
         self.command = command
@@ -451,6 +464,15 @@ class SimNode(GuardedNode):
     def sim_time(self) -> float:
         return self._sim.time
 
+    @property
+    def model(self) -> Model:
+        """The model with the parameters in force."""
+        return self._model
+
+    @property
+    def mode(self) -> str:
+        return self._mode
+
     def _restart_tick(self) -> None:
         """The stepping timer, on the steady clock: one tick per publish period of wall
         time (none between ticks at real_time_factor 0)."""
@@ -631,9 +653,17 @@ class SimNode(GuardedNode):
             'dropped_steps': str(self._pacer.dropped_steps),
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),
-        } | self._extra_diagnostics()
+        } | self._clipped_diagnostics() | self._extra_diagnostics()
         stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
+
+    def _clipped_diagnostics(self) -> dict:
+        """``clipped_<topic>_<limit>``: how many commands were taken at which limit."""
+        counts = Counter()
+        for vehicle in self._vehicles:
+            counts.update(vehicle.clipped)
+        return {f'clipped_{topic}_{limit}': str(count)
+                for (topic, limit), count in sorted(counts.items())}
 
     def _extra_diagnostics(self) -> dict:
         try:
