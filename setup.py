@@ -7,7 +7,7 @@ executables = ['disk_sim', 'sleigh_sim', 'roller_racer_sim', 'unicycle_rotor_sim
                'cart_pendulum_sim', 'satellite_sim', 'fleet_sim', 'planner', 'stabiliser',
                'recorder', 'falling_disk_sim', 'knife_edge_sim', 'declared_sim',
                'toda_sim', 'rigid_body_sim', 'rattleback_sim', 'gait_planner',
-               'heisenberg_sim', 'ball_sim']
+               'heisenberg_sim', 'ball_sim', 'car_sim', 'trailer_sim']
 record = ['mcap', 'mcap-ros2-support']  # MCAP files with the ROS 2 profile (recorder)
 declared = ['sympy']  # declared_sim derives a system file's equations at run time
 # the Sphinx site in doc/ (./dev docs; built by the test suite too, so part of `test`)

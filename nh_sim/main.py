@@ -14,9 +14,11 @@ from nh_sim.mechanics.yaml_system import SystemFileError
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            HeisenbergSystem, RollerRacer, SatelliteRotor, TodaLattice,
                            UnicycleRotor, VerticalDisk)
+from nh_sim.models.car import Car
 from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
+from nh_sim.models.trailer import CarWithTrailers
 from nh_sim.nodes.guarded import destroy_nodes
 from nh_sim.nodes.parameters import ParameterError
 
@@ -121,6 +123,8 @@ SIMULATORS = {
     'rattleback_sim': Rattleback,  # shape ellipsoid (the default)
     'heisenberg_sim': HeisenbergSystem,
     'ball_sim': RollingBall,
+    'car_sim': Car,  # steering_input yaw_rate (the default)
+    'trailer_sim': CarWithTrailers,  # steering_input yaw_rate (the default)
 }
 
 sleigh_sim = simulator(ChaplyginSleigh, 'sleigh_sim')
@@ -159,6 +163,8 @@ rigid_body_sim = simulator(GeneralisedRigidBody, 'rigid_body_sim')
 
 
 rattleback_sim = chosen_simulator('rattleback_sim')  # shape: ellipsoid | paraboloid
+car_sim = chosen_simulator('car_sim')  # steering_input: yaw_rate | steering_rate
+trailer_sim = chosen_simulator('trailer_sim')  # steering_input: yaw_rate | steering_rate
 
 
 def gait_planner(args=None) -> int:

@@ -280,6 +280,55 @@ def ball(model, x) -> list[Shape]:
                   0.1 * a, RED)]
 
 
+def _car_parts(model, x) -> list[Shape]:
+    """The car (:mod:`nh_sim.models.car`): a body over both axles, from the rear axle
+    midpoint (x, y) along θ, the rear wheels at ±t/2 across it, the front wheels a wheelbase
+    ahead, each turned by its Ackermann angle (the joints)."""
+    px, py, theta = x[0], x[1], x[2]
+    l, r = model.wheelbase, model.wheel_radius
+    joints = model.outputs(x).joint_positions
+    heading = about_z(theta)
+    forward, left = rotate(heading, (1.0, 0.0, 0.0)), rotate(heading, (0.0, 1.0, 0.0))
+    width = max(0.8 * model.track, 0.2 * l)
+    rear = (px, py, r)
+    parts = [Shape('body', 'cube', _plus(_plus(rear, forward, 0.5 * l), (0.0, 0.0, r)),
+                   heading, (l + 2 * r, width, r), BLUE)]
+    for name, ahead, side, steer in (('rear_left_wheel', 0.0, 1.0, 0.0),
+                                     ('rear_right_wheel', 0.0, -1.0, 0.0),
+                                     ('front_left_wheel', l, 1.0, joints[1]),
+                                     ('front_right_wheel', l, -1.0, joints[2])):
+        centre = _plus(_plus(rear, forward, ahead), left, 0.5 * side * model.track)
+        parts.append(Shape(name, 'cylinder', centre,
+                           multiply(about_z(theta + steer), AXLE_ALONG_Y),
+                           (2 * r, 2 * r, 0.5 * r), DARK))
+    return parts
+
+
+def car(model, x) -> list[Shape]:
+    """The car, and each trailer of a car with trailers (:mod:`nh_sim.models.trailer`): a
+    body from its axle midpoint towards its hitch, a drawbar to the hitch (the axle
+    midpoint before it), a wheel pair across the axle."""
+    parts = _car_parts(model, x)
+    if not hasattr(model, 'axles'):
+        return parts
+    r, d = model.wheel_radius, model.trailer_length
+    width = max(0.8 * model.track, 0.2 * model.wheelbase)
+    axles = model.axles(x)
+    for i, ((hx, hy, _), (px, py, theta)) in enumerate(zip(axles, axles[1:]), start=1):
+        heading = about_z(theta)
+        forward, left = rotate(heading, (1.0, 0.0, 0.0)), rotate(heading, (0.0, 1.0, 0.0))
+        axle = (px, py, r)
+        parts += [Shape(f'trailer_{i}', 'cube', _plus(_plus(axle, forward, 0.3 * d),
+                                                      (0.0, 0.0, r)),
+                        heading, (0.6 * d + 2 * r, width, r), GREY),
+                  _line(f'drawbar_{i}', (px, py, r), (hx, hy, r), 0.2 * r, RED)]
+        for side, name in ((1.0, 'left'), (-1.0, 'right')):
+            parts.append(Shape(f'trailer_{i}_{name}_wheel', 'cylinder',
+                               _plus(axle, left, 0.5 * side * model.track),
+                               multiply(heading, AXLE_ALONG_Y), (2 * r, 2 * r, 0.5 * r), DARK))
+    return parts
+
+
 DESCRIPTIONS: dict[str, Callable] = {
     'disk': vertical_disk,
     'disk_vakonomic': vertical_disk,
@@ -297,6 +346,10 @@ DESCRIPTIONS: dict[str, Callable] = {
     'rattleback_paraboloid': rattleback,
     'heisenberg': heisenberg,
     'ball': ball,
+    'car': car,
+    'car_steering_rate': car,
+    'trailer': car,
+    'trailer_steering_rate': car,
 }
 
 

@@ -55,6 +55,9 @@ FREE_MOTION = {
     'rattleback_sim': [math.cos(0.05), math.sin(0.05), 0.0, 0.0, 0.0, 0.5, -5.0, 0.1, -0.2],
     # turned 0.2 rad about axis 1, rolling and spinning
     'ball_sim': [0.1, -0.2, math.cos(0.1), math.sin(0.1), 0.0, 0.0, 2.0, -1.0, 3.0],
+    # steered 0.3 rad: without a command the servo straightens it (the car stands)
+    'car_sim': [0.1, -0.2, 0.3, 0.3, 0.0, 0.0, 0.5, 1.0, 1.5, 2.0],
+    'trailer_sim': [0.1, -0.2, 0.3, 0.3, 0.0, 0.0, 0.5, 1.0, 1.5, 2.0, 0.2, -0.4],
 }
 ORACLE_PERIODS = 4
 

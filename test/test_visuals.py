@@ -16,7 +16,9 @@ from nh_sim.main import SIMULATORS
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            HeisenbergSystem, KnifeEdge, RollerRacer, SatelliteRotor, TodaLattice,
                            UnicycleRotor, VakonomicDisk, VakonomicKnifeEdge, VerticalDisk)
+from nh_sim.models.car import Car
 from nh_sim.models.rattleback import ParaboloidRattleback, Rattleback
+from nh_sim.models.trailer import CarWithTrailers
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.visuals import shapes
 
@@ -182,6 +184,36 @@ def expect_ball(model, state):
             'axis_1': {'points': [centre, centre + model.radius * q[:, 0]]}}
 
 
+def expect_car(model, state):
+    """The car's body between its axles, its wheels at ±t/2 across them: the front ones
+    along the velocity of their centres, (1, 0) + (tan φ / l) ẑ × (l, ±t/2) in the body
+    frame per unit speed; then each trailer behind the axle before it."""
+    x, y, theta, phi = state[:4]
+    l, r, half = model.wheelbase, model.wheel_radius, 0.5 * model.track
+    rear = np.array([x, y, r])
+    expected = {'body': {'position': rear + 0.5 * l * heading(theta) + [0, 0, r],
+                         'x': heading(theta), 'z': UP}}
+    turn = math.tan(phi) / l
+    for name, ahead, side in (('rear_left', 0.0, half), ('rear_right', 0.0, -half),
+                              ('front_left', l, half), ('front_right', l, -half)):
+        steer = 0.0 if ahead == 0.0 else math.atan2(turn * ahead, 1 - turn * side)
+        expected[f'{name}_wheel'] = {
+            'position': rear + ahead * heading(theta) + side * left_of(theta),
+            'z': left_of(theta + steer)}
+    hitch, angle = rear, theta
+    for i, beta in enumerate(state[10:], start=1):
+        angle -= beta
+        axle = hitch - model.trailer_length * heading(angle)
+        expected[f'trailer_{i}'] = {'position': axle + 0.3 * model.trailer_length
+                                    * heading(angle) + [0, 0, r], 'x': heading(angle)}
+        expected[f'drawbar_{i}'] = {'points': (axle, hitch)}
+        for side, sign in (('left', 1.0), ('right', -1.0)):
+            expected[f'trailer_{i}_{side}_wheel'] = {
+                'position': axle + sign * half * left_of(angle), 'z': left_of(angle)}
+        hitch = axle
+    return expected
+
+
 def random_state(model_class, rng):
     if model_class is GeneralisedRigidBody:
         skew = rng.normal(size=(3, 3))
@@ -217,6 +249,12 @@ RANDOM_PARAMETERS = {
     Rattleback: lambda rng: {'semi_axes': tuple(rng.uniform(0.02, 0.3, 3)), 'com_offset': 0.0},
     ParaboloidRattleback: lambda rng: {'vertex_depth': rng.uniform(0.001, 0.1)},
     RollingBall: lambda rng: {'radius': rng.uniform(0.01, 2.0)},
+    Car: lambda rng: {'wheelbase': (l := rng.uniform(0.2, 3.0)), 'track': rng.uniform(0, 1) * l,
+                      'wheel_radius': rng.uniform(0.01, 0.5), 'max_steering_angle': 0.5},
+    CarWithTrailers: lambda rng: {'wheelbase': (l := rng.uniform(0.2, 3.0)),
+                                  'track': rng.uniform(0, 1) * l,
+                                  'trailer_length': rng.uniform(0.1, 2.0),
+                                  'max_steering_angle': 0.5},
 }
 EXPECTED = {VerticalDisk: expect_disk, VakonomicDisk: expect_disk,
             ChaplyginSleigh: expect_sleigh, RollerRacer: expect_roller_racer,
@@ -227,7 +265,7 @@ EXPECTED = {VerticalDisk: expect_disk, VakonomicDisk: expect_disk,
             TodaLattice: expect_toda, GeneralisedRigidBody: expect_rigid_body,
             Rattleback: expect_rattleback, ParaboloidRattleback: expect_rattleback,
             HeisenbergSystem: expect_heisenberg,
-            RollingBall: expect_ball}
+            RollingBall: expect_ball, Car: expect_car, CarWithTrailers: expect_car}
 
 
 @pytest.mark.parametrize('model_class', list(EXPECTED), ids=lambda c: c.__name__)

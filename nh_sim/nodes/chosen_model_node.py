@@ -5,14 +5,15 @@
 of ``disk_sim`` (``[x, y, phi, theta, phi_dot, theta_dot]`` or ``[x, y, phi, theta,
 x_dot, y_dot, phi_dot, theta_dot, mu_1, mu_2]``) and
 ``rattleback_sim``'s ``shape`` (``ellipsoid`` | ``paraboloid``, each with its own
-parameters) are read first and choose the model class; everything else is the generic
+parameters) and ``car_sim``'s and ``trailer_sim``'s ``steering_input`` (``yaw_rate`` |
+``steering_rate``: what cmd_vel's angular.z is) are read first and choose the model class; everything else is the generic
 simulator's (:class:`~nh_sim.nodes.sim_node.SimNode`), and the choice is reported in
 ``/diagnostics``.
 """
 
 from __future__ import annotations
 
-from nh_sim.models import knife_edge, vertical_disk
+from nh_sim.models import car, knife_edge, trailer, vertical_disk
 from nh_sim.models.rattleback import SHAPES
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.parameters import Spec, declare
@@ -25,9 +26,16 @@ PRINCIPLE = Spec('principle', 'lagrange_dalembert', 'the equations of motion: '
 SHAPE = Spec('shape', 'ellipsoid', 'the surface of the body: ellipsoid (semi_axes, '
              'com_offset) or paraboloid (curvatures, vertex_depth)',
              read_only=True, choices=tuple(SHAPES))
+STEERING_INPUT = Spec('steering_input', 'yaw_rate', "what cmd_vel's angular.z is: yaw_rate "
+                      '(rad/s, turned into the steering angle atan(wheelbase r / v), as '
+                      "ros2_controllers' steering controllers do) or steering_rate (rad/s: "
+                      "phi', the chained form's second input)",
+                      read_only=True, choices=tuple(car.STEERING_INPUTS))
 CHOICES = {'knife_edge_sim': (PRINCIPLE, knife_edge.PRINCIPLES),
            'disk_sim': (PRINCIPLE, vertical_disk.PRINCIPLES),
-           'rattleback_sim': (SHAPE, SHAPES)}
+           'rattleback_sim': (SHAPE, SHAPES),
+           'car_sim': (STEERING_INPUT, car.STEERING_INPUTS),
+           'trailer_sim': (STEERING_INPUT, trailer.STEERING_INPUTS)}
 
 
 class ChosenModelNode(SimNode):

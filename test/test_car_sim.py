@@ -1,0 +1,77 @@
+"""car_sim over real topics, started as a user starts it (console script, shipped config,
+lock-step): driven by cmd_vel (v, yaw rate r) as ros2_controllers' steering controllers
+read it, the rear axle runs on the circle of radius v / r; a yaw rate past the steering
+limit is clipped and /diagnostics counts it under its limit."""
+
+import math
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+
+from nh_sim.models.car import Car
+from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
+
+NS = '/test_car_sim'
+PERIOD = 0.02  # s: the shipped publish_rate's period
+
+
+@pytest.fixture(scope='module')
+def car_sim():
+    sim = NodeProcess('car_sim', '--params-file', str(REPO / 'config/car_sim.yaml'), '-r',
+                      f'__ns:={NS}', '-p', 'lockstep:=true', '-p', 'real_time_factor:=0.0')
+    yield sim
+    assert sim.stop() == 0, sim.output()
+
+
+def twist(v, r):
+    msg = Twist()
+    msg.linear.x, msg.angular.z = v, r
+    return msg
+
+
+def drive(probe, pub, odom, msg, periods):
+    """One command a period (lock-step): ``periods`` publish periods of ``msg``."""
+    latest = lambda: max(stamp_seconds(m) for m in odom)  # noqa: E731
+    start = latest()
+    for k in range(1, periods + 1):
+        pub.publish(msg)
+        probe.wait_for(lambda: latest() >= start + PERIOD * k - 1e-9, 10.0, f'period {k}')
+
+
+def test_cmd_vel_drives_the_rear_axle_on_the_circle_of_radius_v_over_r(car_sim, probe):
+    v, r = 0.4, 0.8
+    odom = probe.listen(Odometry, f'{NS}/odom')
+    joints = probe.listen(JointState, f'{NS}/joint_states')
+    pub = probe.publisher(Twist, f'{NS}/cmd_vel')
+    probe.wait_for(lambda: odom, 15.0, 'the waiting car')
+    drive(probe, pub, odom, twist(v, r), 50)  # 1 s: the steering servo settles (20 τ)
+    settled = stamp_seconds(odom[-1])
+    drive(probe, pub, odom, twist(v, r), 100)
+    points = np.array([(m.pose.pose.position.x, m.pose.pose.position.y) for m in odom
+                       if stamp_seconds(m) >= settled])
+    a, b, c = points[0], points[len(points) // 2], points[-1]
+    centre = np.linalg.solve(2 * np.array([b - a, c - a]), [b @ b - a @ a, c @ c - a @ a])
+    radii = np.hypot(*(points - centre).T)
+    print(f'over topics: {len(points)} poses, {np.max(np.abs(radii - v / r)):.1e} m off '
+          f'the circle of radius v/r')
+    assert len(points) > 50 and np.max(np.abs(radii - v / r)) < 1e-6
+    assert odom[-1].twist.twist.angular.z == pytest.approx(r, rel=1e-6)
+    steering = dict(zip(joints[-1].name, joints[-1].position))
+    assert steering['steering'] == pytest.approx(math.atan(Car().wheelbase * r / v), abs=1e-6)
+
+
+def test_a_yaw_rate_past_the_steering_limit_is_clipped_and_counted(car_sim, probe):
+    diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
+    odom = probe.listen(Odometry, f'{NS}/odom')
+    pub = probe.publisher(Twist, f'{NS}/cmd_vel')
+    probe.wait_for(lambda: odom, 15.0, 'the waiting car')
+    drive(probe, pub, odom, twist(0.4, 10.0), 60)
+    limit = 0.4 * math.tan(Car().max_steering_angle) / Car().wheelbase
+    assert odom[-1].twist.twist.angular.z == pytest.approx(limit, rel=1e-6)
+    counted = lambda: (diagnostics_of(diagnostics, f'{NS}/car_sim') or {}).get(  # noqa: E731
+        'clipped_cmd_vel_max_steering_angle')
+    probe.wait_for(lambda: counted() and int(counted()) >= 60, 15.0, 'the clipped count')
