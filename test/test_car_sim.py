@@ -1,14 +1,15 @@
-"""car_sim over real topics, started as a user starts it (console script, shipped config,
-lock-step): driven by cmd_vel (v, yaw rate r) as ros2_controllers' steering controllers
-read it, the rear axle runs on the circle of radius v / r; a yaw rate past the steering
-limit is clipped and /diagnostics counts it under its limit."""
+"""car_sim and trailer_sim over real topics, started as a user starts them (console script,
+shipped config): car_sim in lock-step, driven by cmd_vel (v, yaw rate r) as
+ros2_controllers' steering controllers read it, runs its rear axle on the circle of radius
+v / r; a yaw rate past the steering limit is clipped and /diagnostics counts it under its
+limit. trailer_sim publishes every trailer's pose and hitch angle."""
 
 import math
 
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import PoseArray, Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
@@ -16,6 +17,7 @@ from nh_sim.models.car import Car
 from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
 
 NS = '/test_car_sim'
+TRAILERS_NS = '/test_trailer_sim'
 PERIOD = 0.02  # s: the shipped publish_rate's period
 
 
@@ -75,3 +77,30 @@ def test_a_yaw_rate_past_the_steering_limit_is_clipped_and_counted(car_sim, prob
     counted = lambda: (diagnostics_of(diagnostics, f'{NS}/car_sim') or {}).get(  # noqa: E731
         'clipped_cmd_vel_max_steering_angle')
     probe.wait_for(lambda: counted() and int(counted()) >= 60, 15.0, 'the clipped count')
+
+
+def test_trailer_sim_publishes_every_trailer_pose_and_hitch(probe):
+    """Two trailers at hitch angles (0.3, −0.2) behind a car at (1, 2) heading 0.5: each
+    axle d behind the one before along its own heading θ_i = θ_{i−1} − β_i."""
+    hitches = [0.3, -0.2]
+    state = [1.0, 2.0, 0.5] + [0.0] * 7 + hitches
+    sim = NodeProcess('trailer_sim', '--params-file', str(REPO / 'config/trailer_sim.yaml'),
+                      '-r', f'__ns:={TRAILERS_NS}', '-p', 'paused:=true',
+                      '-p', f'initial_state:={state}')
+    try:
+        poses = probe.listen(PoseArray, f'{TRAILERS_NS}/trailer_poses')
+        joints = probe.listen(JointState, f'{TRAILERS_NS}/joint_states')
+        probe.wait_for(lambda: poses and joints, 20.0, 'the trailer poses and joints')
+        d, (x, y, heading) = 0.4, state[:3]
+        assert poses[-1].header.frame_id == 'odom' and len(poses[-1].poses) == 2
+        for beta, pose in zip(hitches, poses[-1].poses):
+            heading -= beta
+            x, y = x - d * math.cos(heading), y - d * math.sin(heading)
+            q = pose.orientation
+            assert (pose.position.x, pose.position.y, 2 * math.atan2(q.z, q.w)) == \
+                pytest.approx((x, y, heading), abs=1e-12)
+        named = dict(zip(joints[-1].name, joints[-1].position))
+        assert (named['hitch_1'], named['hitch_2']) == pytest.approx(hitches, abs=1e-15)
+    finally:
+        code = sim.stop()
+    assert code == 0, sim.output()

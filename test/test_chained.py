@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from nh_sim.control.chained import (CHART_HEADING, Limits, PlanRefused, Step, car_inputs,
-                                    chained_inputs, chained_rates, first_bracket,
-                                    from_chained, plan_car, second_bracket, to_chained)
+from nh_sim.control.chained import (CHART_HEADING, CarSteering, Limits, PlanRefused, Status,
+                                    Step, car_inputs, chained_inputs, chained_rates,
+                                    first_bracket, from_chained, plan_car, second_bracket,
+                                    to_chained)
 from nh_sim.control.steering import pose_from_frame
 from nh_sim.models.car import SteeringRateCar
 from nh_sim.simulation import Simulation
@@ -152,3 +153,37 @@ def test_goals_out_of_the_chart_are_refused():
         plan_car([0, 0, 0, 0], [1, 0, math.pi], LIMITS)
     with pytest.raises(PlanRefused, match='steering angle'):
         plan_car([0, 0, 0, 0.7], [1, 0, 0], LIMITS)
+
+
+def closed_loop(start, goal, tolerance, period=0.02):
+    """The simulator's steering-rate car (RK4, 1 ms) under CarSteering's commands, one held
+    over each control period: (steering, simulation, peak |v|, peak |ω|, peak |φ|)."""
+    car = SteeringRateCar(wheelbase=WHEELBASE, max_steering_angle=LIMITS.max_steering_angle,
+                          max_steering_rate=LIMITS.max_steering_rate)
+    x0 = np.zeros(len(car.state_names))
+    x0[:4] = start
+    sim = Simulation(car, 'kinematic', 1e-3, x0)
+    steering = CarSteering(LIMITS, period, tolerance)
+    steering.set_goal(goal, 0.0, start)
+    peaks = np.zeros(3)
+    while steering.status is Status.MOVING and sim.time < 100.0:
+        sim.command = steering.command(sim.time, sim.state[:4])
+        for _ in range(round(period / sim.dt)):
+            sim.step()
+            peaks = np.maximum(peaks, np.abs([*sim.command, sim.state[3]]))
+    return steering, sim, *peaks
+
+
+@pytest.mark.parametrize('tolerance', [(1e-3, 1e-3), (1e-6, 1e-6)])
+def test_the_closed_loop_reaches_the_goal_with_the_steering_straight(tolerance):
+    """Commands held over 20 ms periods (50 Hz): within 1 mm and 1 mrad, steering straight,
+    at the plan's end; a tolerance of 1e-6 takes a correction planned from the measured
+    state. The held commands stay within the limits."""
+    steering, sim, speed, rate, steer_peak = closed_loop([1.0, 2.0, 0.3, 0.2], [-1.0, 0.5, -0.4], tolerance)
+    assert steering.status is Status.ARRIVED, steering.reason
+    position, heading, steer = steering.errors(sim.state[:4])
+    print(f'{tolerance}: {steering.corrections} corrections, {position:.1e} m, '
+          f'{heading:.1e} rad, steering {steer:.1e} rad')
+    assert position <= tolerance[0] and max(heading, steer) <= tolerance[1]
+    assert speed <= LIMITS.max_speed and rate <= LIMITS.max_steering_rate
+    assert steer_peak <= LIMITS.max_steering_angle

@@ -36,6 +36,7 @@ and the speed are within theirs, or refuses the goal with the reason.
 from __future__ import annotations
 
 import dataclasses
+import enum
 import math
 
 import numpy as np
@@ -265,10 +266,12 @@ def _bracket_step(design, change: float, z0, limits: Limits, what: str, shortest
                       f'and |heading| < {CHART_HEADING} rad from the goal')
 
 
-def plan_car(start, goal, limits: Limits) -> CarPlan:
+def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPlan:
     """Murray–Sastry steering of the car from ``start`` (x, y, θ, φ) to the pose ``goal``
     (x, y, θ) with the steering straight, within ``limits``; :class:`PlanRefused` says why
-    a goal cannot be reached."""
+    a goal cannot be reached. With a control ``period`` (s) every step lasts a whole
+    number of periods (stretched: slower, the same path), so that inputs held over each
+    period from its midpoint follow the plan to second order."""
     relative = pose_in_frame(goal, start[:3])
     relative[2] = wrap(relative[2])
     if not abs(relative[2]) < CHART_HEADING:
@@ -293,5 +296,69 @@ def plan_car(start, goal, limits: Limits) -> CarPlan:
             step, z = _bracket_step(design, -z[index], z, limits, what,
                                     0.8 * shortest(z[index]))
             steps.append(step)
+    if period is not None:
+        steps = [step.stretched(math.ceil(step.duration / period - 1e-9) * period / step.duration)
+                 for step in steps]
     return CarPlan(goal, to_chained([*relative, start[3]], limits.wheelbase), steps,
                    limits.wheelbase)
+
+
+class Status(enum.Enum):
+    IDLE = 'idle'
+    MOVING = 'moving'
+    ARRIVED = 'arrived'
+    FAILED = 'failed'
+
+
+class CarSteering:
+    """Drives the car to a goal on measured states, one held command a control period: the
+    plan's inputs at the period's midpoint; at a plan's end, within ``tolerance``
+    (position m, heading and steering rad) it has arrived, else a correction is planned
+    from the measured state (at most ``max_corrections``; each one is smaller, the held
+    inputs' error being second order in the period)."""
+
+    def __init__(self, limits: Limits, period: float, tolerance=(1e-3, 1e-3),
+                 max_corrections: int = 6) -> None:
+        self.limits, self.period = limits, period
+        self.tolerance, self.max_corrections = tuple(tolerance), max_corrections
+        self.status, self.reason, self.goal, self.plan = Status.IDLE, '', None, None
+        self.corrections = 0
+
+    def set_goal(self, goal, time: float, state) -> None:
+        """Plan from the measured ``state`` (x, y, θ, φ) at ``time``; PlanRefused says why not."""
+        self.goal, self.corrections = tuple(float(v) for v in goal), 0
+        self._plan(time, state)
+
+    def _plan(self, time: float, state) -> None:
+        try:
+            self.plan = plan_car(state, self.goal, self.limits, self.period)
+        except PlanRefused as refusal:
+            self.status, self.reason, self.plan = Status.FAILED, str(refusal), None
+            raise
+        self.start, self.status, self.reason = time, Status.MOVING, ''
+
+    def errors(self, state) -> tuple[float, float, float]:
+        """(position m, heading rad, steering rad) of ``state`` from the goal."""
+        return (math.hypot(state[0] - self.goal[0], state[1] - self.goal[1]),
+                abs(wrap(state[2] - self.goal[2])), abs(state[3]))
+
+    def command(self, time: float, state) -> tuple[float, float]:
+        """(v, ω) to hold over [time, time + period) from the state measured at ``time``."""
+        if self.status is not Status.MOVING:
+            return 0.0, 0.0
+        if time - self.start >= self.plan.duration - 1e-9 * self.period:
+            position, heading, steering = self.errors(state)
+            if position <= self.tolerance[0] and max(heading, steering) <= self.tolerance[1]:
+                self.status = Status.ARRIVED
+                return 0.0, 0.0
+            if self.corrections >= self.max_corrections:
+                self.status, self.reason = Status.FAILED, (
+                    f'{self.corrections} corrections left ({position:.3g} m, {heading:.3g} rad, '
+                    f'steering {steering:.3g} rad)')
+                return 0.0, 0.0
+            self.corrections += 1
+            try:
+                self._plan(time, state)
+            except PlanRefused:
+                return 0.0, 0.0
+        return self.plan.inputs(time - self.start + 0.5 * self.period)

@@ -103,7 +103,9 @@ class Outputs:
     orientation as a unit quaternion (w, x, y, z); the twist is expressed in
     the body frame (REP-105 ``base_link``); the joints follow ``joint_names``.
     A system without a pose (particles on a line) leaves the pose and twist None:
-    its simulator publishes no ``odom`` (see :meth:`Model.has_pose`).
+    its simulator publishes no ``odom`` (see :meth:`Model.has_pose`). ``poses`` are the
+    planar poses of the model's other bodies (a car's trailers), published on the model's
+    ``pose_array_topic``.
     """
 
     position: tuple[float, float, float] | None = None
@@ -112,6 +114,7 @@ class Outputs:
     angular_velocity: tuple[float, float, float] | None = None
     joint_positions: tuple[float, ...] = ()
     joint_velocities: tuple[float, ...] = ()
+    poses: tuple[tuple[float, float, float], ...] = ()  # other bodies' (x, y, yaw)
 
 
 def planar_outputs(x: float, y: float, yaw: float, forward: float, lateral: float,
@@ -164,6 +167,7 @@ class Model:
     input_names: ClassVar[tuple[str, ...]] = ()
     joint_names: ClassVar[tuple[str, ...]] = ()
     twist_fields: ClassVar[tuple[str, ...]] = ()
+    pose_array_topic: ClassVar[str | None] = None  # a PoseArray of Outputs.poses, if any
     modes: ClassVar[tuple[str, ...]] = ('dynamic',)
     batchable: ClassVar[bool] = False  # rhs/kinematic/constrain accept (n, N) state batches
     # the simulator's default integrator (nh_sim.simulation.INTEGRATORS), chosen by

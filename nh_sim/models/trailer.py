@@ -34,6 +34,7 @@ def hitch_names(trailers: int) -> tuple[str, ...]:
 class Trailers:
     """What the car with N trailers adds to a car of either input form."""
 
+    pose_array_topic = 'trailer_poses'  # geometry_msgs/PoseArray, odom frame: axle 1 … N
     parameters = Car.parameters + (
         PhysicalParameter('trailer_length', 0.4, 1e-3, 100.0,
                           'd: hitch (the axle midpoint of the body before) to the '
@@ -98,12 +99,14 @@ class Trailers:
         return reason
 
     def outputs(self, x):
-        """The car's outputs, the hitch angles and their rates appended."""
+        """The car's outputs, the hitch angles and their rates appended; the trailers' axle
+        midpoints and headings as ``poses`` (``trailer_poses``)."""
         car = super().outputs(x)
         rates = self.hitch_rates(x, float(x[4]))
         return dataclasses.replace(
             car, joint_positions=car.joint_positions + tuple(float(b) for b in x[len(CAR_STATE):]),
-            joint_velocities=car.joint_velocities + tuple(rates))
+            joint_velocities=car.joint_velocities + tuple(rates),
+            poses=tuple(tuple(float(v) for v in pose) for pose in self.axles(x)[1:]))
 
 
 class CarWithTrailers(Trailers, Car):

@@ -13,6 +13,7 @@ from typing import Sequence
 import numpy as np
 from builtin_interfaces.msg import Duration, Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Pose, PoseArray
 from nav_msgs.msg import Odometry
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
@@ -34,6 +35,18 @@ def time_msg(seconds: float) -> Time:
     """A ``builtin_interfaces/Time`` for a non-negative time in seconds."""
     sec, nanosec = stamp_parts(seconds)
     return Time(sec=sec, nanosec=nanosec)
+
+
+def pose_array(frame_id: str, stamp: Time, poses) -> PoseArray:
+    """A ``geometry_msgs/PoseArray`` of planar poses (x, y, yaw) in ``frame_id``."""
+    msg = PoseArray()
+    msg.header.frame_id, msg.header.stamp = frame_id, stamp
+    for x, y, yaw in poses:
+        pose = Pose()
+        pose.position.x, pose.position.y = float(x), float(y)
+        pose.orientation.w, pose.orientation.z = math.cos(0.5 * yaw), math.sin(0.5 * yaw)
+        msg.poses.append(pose)
+    return msg
 
 
 def twist_to_input(twist, fields: Sequence[str]):

@@ -2,7 +2,8 @@
 
 Interface (DESIGN.md §2): ``cmd_vel`` (kinematic mode) or ``effort_cmd`` and
 ``effort_plan`` (dynamic mode; :mod:`nh_sim.effort_plan`) in; ``odom``, ``ground_truth``, ``joint_states``, ``markers``,
-``/diagnostics`` and optionally ``/clock`` out; ``~/reset`` and ``~/step`` services.
+``/diagnostics``, optionally ``/clock`` and the model's pose array (a car's
+``trailer_poses``) out; ``~/reset`` and ``~/step`` services.
 ``odom`` is the truth unless ``twist_noise_stddev`` makes it a noisy dead-reckoned
 reading (:mod:`nh_sim.odometry_noise`); ``ground_truth`` is always exact; ``markers``
 draws the shapes of :mod:`nh_sim.visuals`. Simulation time starts at 0, advances
@@ -26,8 +27,9 @@ import time
 from collections import Counter
 
 import numpy as np
+from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import Twist, TwistStamped
+from geometry_msgs.msg import PoseArray, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
@@ -170,6 +172,9 @@ class VehicleTopics:
         self.joint_pub = (node.create_publisher(JointState, prefix + 'joint_states', QOS,
                                                 **events)
                           if model_class.joint_names else None)
+        self.poses_pub = (node.create_publisher(PoseArray, prefix + model_class.pose_array_topic,
+                                                QOS, **events)
+                          if model_class.pose_array_topic else None)
         self._subscription = None
         self._plan_subscription = None
         if mode == 'dynamic':
@@ -285,6 +290,9 @@ class VehicleTopics:
             if self._joints is None:
                 self._joints = msgs.JointStateBytes(self._model_class.joint_names)
             self.joint_pub.publish(self._joints.fill(outputs, efforts, stamp))
+        if self.poses_pub is not None:
+            self.poses_pub.publish(msgs.pose_array(frames[0], Time(sec=stamp[0], nanosec=stamp[1]),
+                                                   outputs.poses))
 
     def _publish_odometry(self, outputs, stamp, frames, covariances, time: float) -> None:
         key = (frames, tuple(covariances[0]), tuple(covariances[1]))
