@@ -322,7 +322,7 @@ class CarSteering:
         self.limits, self.period = limits, period
         self.tolerance, self.max_corrections = tuple(tolerance), max_corrections
         self.status, self.reason, self.goal, self.plan = Status.IDLE, '', None, None
-        self.corrections = 0
+        self.corrections = self.plans_made = 0
 
     def set_goal(self, goal, time: float, state) -> None:
         """Plan from the measured ``state`` (x, y, θ, φ) at ``time``; PlanRefused says why not."""
@@ -336,6 +336,7 @@ class CarSteering:
             self.status, self.reason, self.plan = Status.FAILED, str(refusal), None
             raise
         self.start, self.status, self.reason = time, Status.MOVING, ''
+        self.plans_made += 1
 
     def errors(self, state) -> tuple[float, float, float]:
         """(position m, heading rad, steering rad) of ``state`` from the goal."""

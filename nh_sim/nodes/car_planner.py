@@ -1,0 +1,217 @@
+"""The planner node's car (``plant: car``): Murray–Sastry steering through the chained
+form (:class:`nh_sim.control.chained.CarSteering`) of a ``car_sim`` started with
+``steering_input: steering_rate``.
+
+It measures the pose on ``odom`` and the steering angle on ``joint_states`` (the joint
+``steering`` of the same stamp), plans in the goal's frame on ``goal_pose``, and answers
+every measurement while a goal is active with ``cmd_vel`` = (speed, steering rate), a new
+command every control period (``control_rate``, stamp time) and the held one in between;
+``plan`` is the planned path. The car's ``wheelbase``, ``max_steering_angle`` and
+``max_steering_rate`` are read from the simulator node (``plant_node``, default
+``car_sim``: :mod:`nh_sim.nodes.plant_parameters`), this node's own under the same names
+the fallback; ``max_speed`` and ``goal_tolerance`` are the planner's. A goal the chained
+chart or the limits cannot reach is refused with the reason on ``/diagnostics``.
+"""
+
+from __future__ import annotations
+
+import math
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry, Path
+from sensor_msgs.msg import JointState
+
+from nh_sim.control.chained import CarSteering, Limits, PlanRefused, Status
+from nh_sim.models.car import Car
+from nh_sim.nodes import msgs
+from nh_sim.nodes.parameters import declare, physical_specs
+from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
+from nh_sim.nodes.planner_node import (DIAGNOSTICS_PERIOD, NEWEST, PLAN_POINTS, goal_problem,
+                                       pose_problem, yaw_of)
+from nh_sim.nodes.sim_node import QOS
+
+CAR_PARAMETERS = ('wheelbase', 'max_steering_angle', 'max_steering_rate')
+STEERING_JOINT = 'steering'
+KEPT_STEERING = 100  # joint_states stamps kept to pair with odometry
+
+
+def car_specs():
+    """The planner's specs of the car: where its parameters come from, and its own."""
+    return plant_specs(Car) + [s for s in physical_specs(Car) if s.name in CAR_PARAMETERS]
+
+
+class CarPlanner:
+    """The car's planning on a planner ``node`` whose parameters ``values`` are declared."""
+
+    def __init__(self, node, values: dict) -> None:
+        self._node = node
+        self._p = values | declare(node, car_specs())
+        self._steering = None
+        self._state = 'idle'
+        self._reason = ''
+        self._steer_angles = {}   # stamp (ns) -> steering angle, from joint_states
+        self._waiting = None      # (stamp ns, pose) of an odometry awaiting its steering
+        self._latest = None       # (stamp s, (x, y, θ, φ)) of the newest measurement
+        self._goal = None         # a goal awaiting a measurement or the car's parameters
+        self._held, self._next_control = (0.0, 0.0), -math.inf
+        self._rejected_goals = self._ignored_odom = 0
+        self._plant = PlantParameters(node, CAR_PARAMETERS, self._p, self._p['plant_node'],
+                                      self._p['plant_source'], self._start_when_ready)
+        self._cmd_pub = node.create_publisher(Twist, 'cmd_vel', QOS)
+        self._plan_pub = node.create_publisher(Path, 'plan', QOS)
+        self._diagnostics_pub = node.create_publisher(DiagnosticArray, '/diagnostics', QOS)
+        node.create_subscription(Odometry, 'odom', self._on_odom, NEWEST)
+        node.create_subscription(JointState, 'joint_states', self._on_joints, QOS)
+        node.create_subscription(PoseStamped, 'goal_pose', self._on_goal, QOS)
+        node.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
+
+    # --- measurements -----------------------------------------------------------------
+
+    def _on_odom(self, msg: Odometry) -> None:
+        position = msg.pose.pose.position
+        yaw = yaw_of(msg.pose.pose.orientation)
+        problem = pose_problem(position.x, position.y, yaw)
+        if problem is not None:
+            self._ignored_odom += 1
+            self._node.get_logger().warning(f'ignored odom: {problem}',
+                                            throttle_duration_sec=1.0)
+            return
+        self._waiting = (msgs.stamp_ns(msg), (position.x, position.y, yaw))
+        self._pair()
+
+    def _on_joints(self, msg: JointState) -> None:
+        if STEERING_JOINT in msg.name:
+            angle = msg.position[list(msg.name).index(STEERING_JOINT)]
+            if math.isfinite(angle):
+                self._steer_angles[msgs.stamp_ns(msg)] = float(angle)
+                while len(self._steer_angles) > KEPT_STEERING:
+                    del self._steer_angles[next(iter(self._steer_angles))]
+                self._pair()
+
+    def _pair(self) -> None:
+        """The odometry waiting and the steering angle of its stamp: one measurement."""
+        if self._waiting is None or self._waiting[0] not in self._steer_angles:
+            return
+        stamp_ns, pose = self._waiting
+        self._waiting = None
+        self._measured(stamp_ns * 1e-9, (*pose, self._steer_angles[stamp_ns]))
+
+    def _measured(self, stamp: float, state) -> None:
+        """Answer a measurement once: a republished one (a simulator holding still repeats
+        its newest) gets no second command, which would release a lock-step period."""
+        if self._latest is not None and stamp <= self._latest[0] and self._goal is None:
+            return
+        self._latest = (stamp, state)
+        if self._goal is not None:
+            self._plant.ask(stamp)
+            self._start_when_ready()
+            return
+        self._answer(stamp, state)
+
+    def _answer(self, stamp: float, state) -> None:
+        steering = self._steering
+        if steering is None or self._state != 'moving':
+            return
+        if stamp >= self._next_control - 1e-9:
+            self._held = steering.command(stamp, state)
+            self._next_control = stamp + steering.period
+            if steering.status is not Status.MOVING:
+                self._state = steering.status.value
+                self._reason = steering.reason
+                self._publish_diagnostics()
+        if steering.plan is not None and steering.plans_made != self._plans_published:
+            self._publish_plan()
+        self._publish_command(self._held)
+
+    # --- goals --------------------------------------------------------------------------
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        yaw = yaw_of(msg.pose.orientation)
+        problem = goal_problem(msg, self._p['odom_frame_id'], yaw)
+        if problem is not None:
+            self._rejected_goals += 1
+            self._node.get_logger().warning(f'rejected goal_pose: {problem}')
+            return
+        self._plant.ask()
+        self._goal = (msg.pose.position.x, msg.pose.position.y, yaw)
+        self._start_when_ready()
+
+    def _start_when_ready(self) -> None:
+        """Plan the goal waiting once a measurement came and the car's parameters are
+        known (the simulator's, or this node's own when it does not answer)."""
+        if self._goal is not None and self._latest is not None and self._plant.ready:
+            goal, self._goal = self._goal, None
+            self._start(goal)
+
+    def _limits(self) -> Limits:
+        self._plant.take()
+        values = self._plant.values
+        return Limits(values['wheelbase'], values['max_steering_angle'],
+                      values['max_steering_rate'], self._p['max_speed'])
+
+    def _start(self, goal) -> None:
+        stamp, state = self._latest
+        steering = CarSteering(self._limits(), 1.0 / self._p['control_rate'],
+                               tuple(self._p['goal_tolerance']), self._p['max_corrections'])
+        try:
+            steering.set_goal(goal, stamp, state)
+        except PlanRefused as refusal:
+            self._state, self._reason = 'refused', str(refusal)
+            self._node.get_logger().warning(f'goal refused: {refusal}')
+            self._publish_diagnostics()
+            return
+        self._steering, self._plans_published = steering, -1
+        self._state, self._reason = 'moving', ''
+        self._next_control = -math.inf
+        self._answer(stamp, state)
+
+    # --- outputs ------------------------------------------------------------------------
+
+    def _publish_command(self, command) -> None:
+        msg = Twist()
+        msg.linear.x, msg.angular.z = float(command[0]), float(command[1])
+        self._cmd_pub.publish(msg)
+
+    def _publish_plan(self) -> None:
+        steering = self._steering
+        self._plans_published = steering.plans_made
+        plan, start = steering.plan, steering.start
+        path = Path()
+        path.header.frame_id = self._p['odom_frame_id']
+        path.header.stamp = msgs.time_msg(max(start, 0.0))
+        for k in range(PLAN_POINTS):
+            t = plan.duration * k / (PLAN_POINTS - 1)
+            x, y, heading, _ = plan.state(t)
+            pose = PoseStamped()
+            pose.header.frame_id = path.header.frame_id
+            pose.header.stamp = msgs.time_msg(max(start + t, 0.0))
+            pose.pose.position.x, pose.pose.position.y = float(x), float(y)
+            pose.pose.orientation.z, pose.pose.orientation.w = (math.sin(heading / 2),
+                                                                math.cos(heading / 2))
+            path.poses.append(pose)
+        self._plan_pub.publish(path)
+
+    def _publish_diagnostics(self) -> None:
+        failed = self._state in ('failed', 'refused')
+        status = DiagnosticStatus(name=f'{self._node.get_fully_qualified_name()}: planner',
+                                  level=DiagnosticStatus.WARN if failed else DiagnosticStatus.OK,
+                                  message=self._state + (f': {self._reason}' if self._reason
+                                                         else ''))
+        steering, latest = self._steering, self._latest
+        errors = steering.errors(latest[1]) if steering is not None and latest else (
+            math.nan,) * 3
+        values = {
+            'state': self._state,
+            'plant': 'car',
+            'reason': self._reason,
+            'final_position_error': f'{errors[0]:.6e}',
+            'final_heading_error': f'{errors[1]:.6e}',
+            'final_steering_error': f'{errors[2]:.6e}',
+            'corrections': str(steering.corrections if steering else 0),
+            'rejected_goals': str(self._rejected_goals),
+            'ignored_odom': str(self._ignored_odom),
+            'callback_exceptions': str(self._node.callback_exception_count),
+        } | self._plant.report()
+        stamp = msgs.time_msg(max(latest[0], 0.0) if latest else 0.0)
+        self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
