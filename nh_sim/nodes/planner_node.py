@@ -74,8 +74,9 @@ SPECS = [
          read_only=True, choices=tracking.ACTUATIONS),
     Spec('plant', 'disk', 'effort actuation: the dynamic plant (disk_sim, sleigh_sim or '
          'heisenberg_sim, whose goal is the position (x, y, z)); its physical parameters '
-         'follow, named as the simulator names them',
-         read_only=True, choices=tuple(tracking.PLANTS)),
+         'follow, named as the simulator names them; car: car_sim with steering_input '
+         'steering_rate, steered through its chained form (nh_sim.nodes.car_planner)',
+         read_only=True, choices=tuple(tracking.PLANTS) + ('car',)),
 ]
 SETTINGS = [f.name for f in dataclasses.fields(steering.Settings)]
 
@@ -130,6 +131,10 @@ class PlannerNode(GuardedNode):
     def __init__(self, node_name: str = 'planner', **kwargs) -> None:
         super().__init__(node_name, **kwargs)
         self._p = declare(self, SPECS)
+        if self._p['plant'] == 'car':  # chained-form steering of car_sim (its own module)
+            from nh_sim.nodes.car_planner import CarPlanner
+            self._car = CarPlanner(self, self._p)
+            return
         self._plant_class = tracking.PLANTS[self._p['plant']]
         self._specs = SPECS + plant_specs(self._plant_class) + physical_specs(self._plant_class)
         self._p |= declare(self, self._specs[len(SPECS):])
