@@ -34,6 +34,7 @@ setup(
         'test': ['hypothesis', 'pytest', 'pytest-xdist', 'pytest-randomly', *declared,
                  'colcon-common-extensions', *record, *docs],
         'plot': ['matplotlib'],
+        'bench': ['ompl'],  # bench/car_planning.py: Reeds-Shepp and control planners
     },
     zip_safe=True,
     maintainer='nh_sim developers',

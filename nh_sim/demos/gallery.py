@@ -37,6 +37,10 @@ doc/figures/heisenberg_planner.png     the planner (plant: heisenberg) drives th
 doc/figures/rolling_ball.png           the homogeneous ball on plates turning at 0.5, 1, 2 rad/s (its
                                        centre circles at alpha = k² Ω̃/(a² + k²)); the Chaplygin
                                        ball's integrals over 60 s (RK4, dt 1 ms)
+doc/figures/car_parking.png            the planner (plant: car) parks car_sim's car 0.5 m sideways and
+                                       reaches two other goals by Murray-Sastry sinusoids through the
+                                       chained form (commands held 20 ms); the steering angle and
+                                       rate of the parking within their limits
 """
 
 from __future__ import annotations
@@ -47,6 +51,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nh_sim.control.chained import CarSteering, Limits, Status
 from nh_sim.control.closed_loop import run_closed_loop, run_sampled
 from nh_sim.control.gait import GaitSteering
 from nh_sim.control.steering import Settings, plan_vehicle
@@ -54,6 +59,7 @@ from nh_sim.control.tracking import PLANTS, drive_to_goal
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            KnifeEdge, RollerRacer, SatelliteRotor, TodaLattice, UnicycleRotor,
                            VakonomicKnifeEdge)
+from nh_sim.models.car import SteeringRateCar
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.nodes.stabiliser_node import SPECS as STABILISER_SPECS, make_law
@@ -408,10 +414,48 @@ def ball_figure(plt, out: Path) -> None:
     saved(plt, figure, out / 'rolling_ball.png')
 
 
+def car_parking_figure(plt, out: Path) -> None:
+    """The car's chained-form steering (nh_sim.control.chained.CarSteering) driving
+    car_sim's steering-rate car in its Simulation, as the planner node drives it."""
+    car = SteeringRateCar()
+    limits = Limits(car.wheelbase, car.max_steering_angle, car.max_steering_rate, 1.0)
+    figure, (path_axes, steer_axes) = plt.subplots(1, 2, figsize=(11, 4.5))
+    for colour, goal in zip(('C0', 'C1', 'C2'), ((0.0, 0.5, 0.0), (1.0, -0.6, 0.5),
+                                                 (-0.8, 0.3, -0.4))):
+        sim = Simulation(car, 'kinematic', 1e-3)
+        steering = CarSteering(limits, 0.02)
+        steering.set_goal(goal, 0.0, sim.state[:4])
+        times, states = [0.0], [sim.state]
+        while steering.status is Status.MOVING:
+            sim.command = steering.command(sim.time, sim.state[:4])
+            for _ in range(20):
+                sim.step()
+                times.append(sim.time)
+                states.append(sim.state)
+        states = np.array(states)
+        error = steering.errors(states[-1, :4])[0]
+        path_axes.plot(states[:, 0], states[:, 1], color=colour,
+                       label=f'to {goal}: {1e3 * error:.2f} mm off')
+        path_axes.plot(*goal[:2], '*', color=colour, markersize=10)
+        if goal == (0.0, 0.5, 0.0):
+            steer_axes.plot(times, states[:, 3], color=colour, label='steering angle (rad)')
+            steer_axes.plot(times, states[:, 5], color=colour, linestyle='--',
+                            label='steering rate (rad/s)')
+    for limit, style in ((car.max_steering_angle, ':'), (car.max_steering_rate, '-.')):
+        for sign in (1, -1):
+            steer_axes.axhline(sign * limit, color='grey', linestyle=style)
+    path_axes.set_aspect('equal')
+    labelled(path_axes, 'x (m)', 'y (m)', 'Car (rear axle) by Murray-Sastry sinusoids',
+             legend=True)
+    labelled(steer_axes, 't (s)', '', 'Parking 0.5 m sideways: steering within its limits',
+             legend=True)
+    saved(plt, figure, out / 'car_parking.png')
+
+
 FIGURES = [sleigh_figures, roller_racer_figure, unicycle_figure, cart_pendulum_figure,
            satellite_figure, unicycle_rotor_figure, falling_disk_figure, knife_edge_figure,
            toda_figure, manakov_figure, effort_planner_figure, gait_planner_figure,
-           rattleback_figure, heisenberg_figure, ball_figure]
+           rattleback_figure, heisenberg_figure, ball_figure, car_parking_figure]
 
 
 def main(argv=None) -> int:
