@@ -312,7 +312,8 @@ class Status(enum.Enum):
 
 class CarSteering:
     """Drives the car to a goal on measured states, one held command a control period: the
-    plan's inputs at the period's midpoint; at a plan's end, within ``tolerance``
+    plan's speed at the period's midpoint and the steering rate onto its steering angle at
+    the period's end; at a plan's end, within ``tolerance``
     (position m, heading and steering rad) it has arrived, else a correction is planned
     from the measured state (at most ``max_corrections``; each one is smaller, the held
     inputs' error being second order in the period)."""
@@ -362,4 +363,11 @@ class CarSteering:
                 self._plan(time, state)
             except PlanRefused:
                 return 0.0, 0.0
-        return self.plan.inputs(time - self.start + 0.5 * self.period)
+        # the speed at the period's midpoint; the steering rate that brings the measured
+        # angle onto the plan's at the period's end (deadbeat on φ' = ω: a command held
+        # longer or shorter than its period, as free-running, leaves no lasting error in φ)
+        elapsed = time - self.start
+        speed, _ = self.plan.inputs(elapsed + 0.5 * self.period)
+        target = self.plan.state(elapsed + self.period)[3]
+        limit = self.limits.max_steering_rate
+        return speed, min(max((target - state[3]) / self.period, -limit), limit)

@@ -25,6 +25,7 @@ from sensor_msgs.msg import JointState
 from nh_sim.control.chained import CarSteering, Limits, PlanRefused, Status
 from nh_sim.models.car import Car
 from nh_sim.nodes import msgs
+from nh_sim.nodes.goal_answers import GoalAnswers
 from nh_sim.nodes.parameters import declare, physical_specs
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
 from nh_sim.nodes.planner_node import (DIAGNOSTICS_PERIOD, NEWEST, PLAN_POINTS, goal_problem,
@@ -56,6 +57,7 @@ class CarPlanner:
         self._goal = None         # a goal awaiting a measurement or the car's parameters
         self._held, self._next_control = (0.0, 0.0), -math.inf
         self._rejected_goals = self._ignored_odom = 0
+        self._goals = GoalAnswers()
         self._plant = PlantParameters(node, CAR_PARAMETERS, self._p, self._p['plant_node'],
                                       self._p['plant_source'], self._start_when_ready)
         self._cmd_pub = node.create_publisher(Twist, 'cmd_vel', QOS)
@@ -99,12 +101,15 @@ class CarPlanner:
 
     def _measured(self, stamp: float, state) -> None:
         """Answer a measurement once: a republished one (a simulator holding still repeats
-        its newest) gets no second command, which would release a lock-step period."""
+        its newest) gets no second command, which would release a lock-step period. Every
+        one asks for the car's parameters until they are known and takes those that came
+        (a plan keeps the limits it was made with)."""
+        self._plant.ask(stamp)
+        self._plant.take()
         if self._latest is not None and stamp <= self._latest[0] and self._goal is None:
             return
         self._latest = (stamp, state)
         if self._goal is not None:
-            self._plant.ask(stamp)
             self._start_when_ready()
             return
         self._answer(stamp, state)
@@ -127,15 +132,22 @@ class CarPlanner:
     # --- goals --------------------------------------------------------------------------
 
     def _on_goal(self, msg: PoseStamped) -> None:
+        goal = self._goals.receive(msg)
         yaw = yaw_of(msg.pose.orientation)
         problem = goal_problem(msg, self._p['odom_frame_id'], yaw)
         if problem is not None:
             self._rejected_goals += 1
+            self._goals.refuse(goal, problem)
             self._node.get_logger().warning(f'rejected goal_pose: {problem}')
+            self._publish_diagnostics()  # the refusal is the answer: said at once
             return
+        self._goals.take(goal)
         self._plant.ask()
         self._goal = (msg.pose.position.x, msg.pose.position.y, yaw)
+        self._steering, self._state, self._reason = None, 'waiting_for_odom', ''
         self._start_when_ready()
+        if self._goal is not None:  # waiting: the goal's state, said at once
+            self._publish_diagnostics()
 
     def _start_when_ready(self) -> None:
         """Plan the goal waiting once a measurement came and the car's parameters are
@@ -145,7 +157,7 @@ class CarPlanner:
             self._start(goal)
 
     def _limits(self) -> Limits:
-        self._plant.take()
+        self._plant.take()  # a plan starts on the newest values (on_ready: before a stamp)
         values = self._plant.values
         return Limits(values['wheelbase'], values['max_steering_angle'],
                       values['max_steering_rate'], self._p['max_speed'])
@@ -164,6 +176,7 @@ class CarPlanner:
         self._steering, self._plans_published = steering, -1
         self._state, self._reason = 'moving', ''
         self._next_control = -math.inf
+        self._publish_diagnostics()  # the goal's new state, said at once
         self._answer(stamp, state)
 
     # --- outputs ------------------------------------------------------------------------
@@ -212,6 +225,6 @@ class CarPlanner:
             'rejected_goals': str(self._rejected_goals),
             'ignored_odom': str(self._ignored_odom),
             'callback_exceptions': str(self._node.callback_exception_count),
-        } | self._plant.report()
+        } | self._goals.report() | self._plant.report()
         stamp = msgs.time_msg(max(latest[0], 0.0) if latest else 0.0)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
