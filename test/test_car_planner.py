@@ -68,9 +68,11 @@ class Pair:
         first = len(self.joints)
         msg = goal_msg(goal[0], goal[1], goal[2])
         self.goal_pub.publish(msg)
+        # a stall bounds the wait in lock-step; free-running, the time the plan may take
         answer = wait_answer(self.probe, self.diagnostics, f'{self.ns}/planner: planner', msg,
-                             DONE, 30.0, f'{self.ns}: the car to arrive at {goal}',
-                             progress=lambda: len(self.odom))
+                             DONE, 30.0 if self.lockstep else 120.0,
+                             f'{self.ns}: the car to arrive at {goal}',
+                             progress=(lambda: len(self.odom)) if self.lockstep else None)
         odom_topic = f'{self.ns}/odom'
         if self.lockstep:  # the last command, (0, 0), released one period; then it holds
             rest = self.probe.settled(odom_topic)

@@ -155,9 +155,11 @@ def test_goals_out_of_the_chart_are_refused():
         plan_car([0, 0, 0, 0.7], [1, 0, 0], LIMITS)
 
 
-def closed_loop(start, goal, tolerance, period=0.02):
+def closed_loop(start, goal, tolerance, period=0.02, late=0.0):
     """The simulator's steering-rate car (RK4, 1 ms) under CarSteering's commands, one held
-    over each control period: (steering, simulation, peak |v|, peak |ω|, peak |φ|)."""
+    over each control period, each taken by the car up to ``late`` s after its measurement
+    (uniformly at random, in order: a free-running simulator and a busy planner):
+    (steering, simulation, peak |v|, peak |ω|, peak |φ|)."""
     car = SteeringRateCar(wheelbase=WHEELBASE, max_steering_angle=LIMITS.max_steering_angle,
                           max_steering_rate=LIMITS.max_steering_rate)
     x0 = np.zeros(len(car.state_names))
@@ -165,12 +167,19 @@ def closed_loop(start, goal, tolerance, period=0.02):
     sim = Simulation(car, 'kinematic', 1e-3, x0)
     steering = CarSteering(LIMITS, period, tolerance)
     steering.set_goal(goal, 0.0, start)
-    peaks = np.zeros(3)
+    peaks, pending, rng = np.zeros(3), [], np.random.default_rng(30)
     while steering.status is Status.MOVING and sim.time < 100.0:
-        sim.command = steering.command(sim.time, sim.state[:4])
+        pending.append((sim.time + rng.uniform(0.0, late),
+                        steering.command(sim.time, sim.state[:4])))
         for _ in range(round(period / sim.dt)):
+            while pending and pending[0][0] <= sim.time + 1e-12:
+                sim.command = pending.pop(0)[1]
             sim.step()
             peaks = np.maximum(peaks, np.abs([*sim.command, sim.state[3]]))
+    for _ in range(round(late / sim.dt) + 1):  # the last command, (0, 0), taken late too
+        while pending and pending[0][0] <= sim.time + 1e-12:
+            sim.command = pending.pop(0)[1]
+        sim.step()
     return steering, sim, *peaks
 
 
@@ -185,5 +194,22 @@ def test_the_closed_loop_reaches_the_goal_with_the_steering_straight(tolerance):
     print(f'{tolerance}: {steering.corrections} corrections, {position:.1e} m, '
           f'{heading:.1e} rad, steering {steer:.1e} rad')
     assert position <= tolerance[0] and max(heading, steer) <= tolerance[1]
+    assert speed <= LIMITS.max_speed and rate <= LIMITS.max_steering_rate
+    assert steer_peak <= LIMITS.max_steering_angle
+
+
+@pytest.mark.parametrize('late', [0.04, 0.08])
+def test_commands_taken_late_still_reach_the_goal(late):
+    """Commands taken up to 2 and 4 periods late, at random: each step starts and ends at
+    rest and the steering angle's error is fed back (STEERING_GAIN), so the car arrives
+    within 1 mm and 1 mrad, at rest, with the steering straight (open loop, the steering
+    alone drifted 3e-2 rad from the jitter of 2 periods and never arrived)."""
+    steering, sim, speed, rate, steer_peak = closed_loop([0.0, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0],
+                                                         (1e-3, 1e-3), late=late)
+    assert steering.status is Status.ARRIVED, steering.reason
+    position, heading, steer = steering.errors(sim.state[:4])
+    print(f'late up to {late} s: {steering.corrections} corrections, {position:.1e} m, '
+          f'{heading:.1e} rad, steering {steer:.1e} rad')
+    assert position <= 1e-3 and max(heading, steer) <= 1e-3 and sim.state[4] == 0.0
     assert speed <= LIMITS.max_speed and rate <= LIMITS.max_steering_rate
     assert steer_peak <= LIMITS.max_steering_angle

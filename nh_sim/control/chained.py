@@ -48,6 +48,9 @@ EXCURSION_GROWTH, EXCURSION_TRIES = 1.1, 80  # the excursions E tried: E_0 × 1.
 SAMPLES = 200  # points of a step at which the limits are checked
 RATE_MARGIN = 1.02  # the durations leave 2 % to the steering-rate and speed limits
 NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step
+STEERING_GAIN = 0.3  # of the steering angle's error taken out per period (stable for
+#                     commands up to about four periods late)
+MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
 
 class PlanRefused(ValueError):
@@ -94,19 +97,31 @@ def chained_rates(z, u1: float, u2: float):
 @dataclasses.dataclass(frozen=True)
 class Step:
     """One step of duration T: a line (u1, u2 constant: ``a``, ``b``; ``level`` 0) or one
-    period of u1 = a sin ωt, u2 = b cos(level ωt), ω = 2π/T."""
+    period of u1 = a sin ωt, u2 = b cos(level ωt), ω = 2π/T, both run on the clock
+    t = σ(s) = s − T sin(2πs/T) / (2π) of the time s since the step's start: the same path
+    (σ(0) = 0, σ(T) = T) with the inputs σ'(s) = 1 − cos(2πs/T) times the paper's, so that
+    each step starts and ends at rest (speed and steering rate 0: a command held on past
+    the step's end, as a free-running simulator holds it for the planner's latency, moves
+    the car and its steering by second-order amounts only)."""
 
     duration: float
     a: float
     b: float
     level: int = 0
 
+    def clock(self, s):
+        """(σ(s), σ'(s)) at the time(s) s since the step's start."""
+        angle = 2 * math.pi * np.asarray(s, dtype=float) / self.duration
+        return angle * self.duration / (2 * math.pi) - self.duration * np.sin(angle) / (
+            2 * math.pi), 1 - np.cos(angle)
+
     def inputs(self, s):
         """(u1, u2) at the time s since the step's start (or at an array of times)."""
+        t, rate = self.clock(s)
         if self.level == 0:
-            return self.a + 0.0 * s, self.b + 0.0 * s
+            return self.a * rate, self.b * rate
         omega = 2 * math.pi / self.duration
-        return self.a * np.sin(omega * s), self.b * np.cos(self.level * omega * s)
+        return rate * self.a * np.sin(omega * t), rate * self.b * np.cos(self.level * omega * t)
 
     def stretched(self, factor: float) -> 'Step':
         """The same path in ``factor`` × the time: every input over ``factor``."""
@@ -117,7 +132,7 @@ class Step:
         form: x1 and x2 integrate the inputs, x3 = x3(0) + ∫ x2 u1, x4 = x4(0) + ∫ x3 u1
         (their integrals written out; test/test_chained.py integrates them numerically)."""
         x1, x2, x3, x4 = (float(v) for v in z0)
-        a, b, s = self.a, self.b, np.asarray(s, dtype=float)
+        a, b, s = self.a, self.b, self.clock(s)[0]  # the closed forms in the clock's time
         if self.level == 0:
             return np.array([x1 + a * s, x2 + b * s, x3 + a * (x2 * s + b * s**2 / 2),
                              x4 + a * (x3 * s + a * (x2 * s**2 / 2 + b * s**3 / 6))])
@@ -270,8 +285,8 @@ def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPla
     """Murray–Sastry steering of the car from ``start`` (x, y, θ, φ) to the pose ``goal``
     (x, y, θ) with the steering straight, within ``limits``; :class:`PlanRefused` says why
     a goal cannot be reached. With a control ``period`` (s) every step lasts a whole
-    number of periods (stretched: slower, the same path), so that inputs held over each
-    period from its midpoint follow the plan to second order."""
+    number of periods, at least ``MIN_PERIODS`` (stretched: slower, the same path), so that
+    inputs held over each period from its midpoint follow the plan to second order."""
     relative = pose_in_frame(goal, start[:3])
     relative[2] = wrap(relative[2])
     if not abs(relative[2]) < CHART_HEADING:
@@ -297,8 +312,8 @@ def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPla
                                     0.8 * shortest(z[index]))
             steps.append(step)
     if period is not None:
-        steps = [step.stretched(math.ceil(step.duration / period - 1e-9) * period / step.duration)
-                 for step in steps]
+        steps = [step.stretched(math.ceil(max(step.duration / period, MIN_PERIODS) - 1e-9)
+                                * period / step.duration) for step in steps]
     return CarPlan(goal, to_chained([*relative, start[3]], limits.wheelbase), steps,
                    limits.wheelbase)
 
@@ -312,8 +327,9 @@ class Status(enum.Enum):
 
 class CarSteering:
     """Drives the car to a goal on measured states, one held command a control period: the
-    plan's speed at the period's midpoint and the steering rate onto its steering angle at
-    the period's end; at a plan's end, within ``tolerance``
+    plan's inputs at the period's midpoint (open loop within a plan: commands that come
+    late by about the same time, as to a free-running simulator, follow the same path
+    later, its steps starting and ending at rest); at a plan's end, within ``tolerance``
     (position m, heading and steering rad) it has arrived, else a correction is planned
     from the measured state (at most ``max_corrections``; each one is smaller, the held
     inputs' error being second order in the period)."""
@@ -363,11 +379,8 @@ class CarSteering:
                 self._plan(time, state)
             except PlanRefused:
                 return 0.0, 0.0
-        # the speed at the period's midpoint; the steering rate that brings the measured
-        # angle onto the plan's at the period's end (deadbeat on φ' = ω: a command held
-        # longer or shorter than its period, as free-running, leaves no lasting error in φ)
         elapsed = time - self.start
-        speed, _ = self.plan.inputs(elapsed + 0.5 * self.period)
-        target = self.plan.state(elapsed + self.period)[3]
+        speed, rate = self.plan.inputs(elapsed + 0.5 * self.period)
+        rate += STEERING_GAIN * (self.plan.state(elapsed)[3] - state[3]) / self.period
         limit = self.limits.max_steering_rate
-        return speed, min(max((target - state[3]) / self.period, -limit), limit)
+        return speed, min(max(rate, -limit), limit)
