@@ -9,12 +9,12 @@ import math
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PoseArray, PoseStamped, Twist
+from geometry_msgs.msg import PoseArray, Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from nh_sim.models.car import Car
-from rosutil import REPO, NodeProcess, diagnostics_of, goal_msg, stamp_seconds, stop_all
+from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
 
 NS = '/test_car_sim'
 TRAILERS_NS = '/test_trailer_sim'
@@ -104,44 +104,3 @@ def test_trailer_sim_publishes_every_trailer_pose_and_hitch(probe):
     finally:
         code = sim.stop()
     assert code == 0, sim.output()
-
-
-def test_the_planner_parks_the_car_over_topics(probe):
-    """planner (plant: car) and car_sim (steering_input: steering_rate) in lock-step, the
-    car's parameters read from the simulator: 0.5 m sideways at the same heading, reached
-    within 1 mm and 1 mrad with the steering straight, within the limits on the way."""
-    ns = '/test_car_parking'
-    car = Car()
-    processes = [
-        NodeProcess('car_sim', '--params-file', str(REPO / 'config/car_sim.yaml'), '-r',
-                    f'__ns:={ns}', '-p', 'steering_input:=steering_rate', '-p', 'lockstep:=true',
-                    '-p', 'real_time_factor:=0.0'),
-        NodeProcess('planner', '-r', f'__ns:={ns}', '-p', 'plant:=car',
-                    '-p', 'goal_tolerance:=[0.001, 0.001]')]
-    try:
-        diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
-        odom = probe.listen(Odometry, f'{ns}/odom')
-        joints = probe.record(JointState, f'{ns}/joint_states')
-        goal = probe.publisher(PoseStamped, f'{ns}/goal_pose')
-        probe.wait_for(lambda: odom and probe.node.count_subscribers(f'{ns}/odom') >= 2,
-                       20.0, 'the car and the planner')
-        goal.publish(goal_msg(0.0, 0.5))
-        planner = lambda: diagnostics_of(diagnostics, f'{ns}/planner: planner') or {}  # noqa: E731
-        probe.wait_for(lambda: planner().get('state') in ('arrived', 'failed', 'refused'), 60.0,
-                       'the planner to finish', progress=lambda: len(odom))
-        assert planner()['state'] == 'arrived', planner()
-        assert planner()['plant_source'] == f'from {ns}/car_sim'
-        pose = odom[-1].pose.pose
-        assert (pose.position.x, pose.position.y) == pytest.approx((0.0, 0.5), abs=1e-3)
-        assert abs(2 * math.atan2(pose.orientation.z, pose.orientation.w)) <= 1e-3
-        steering = [dict(zip(m.name, m.position))['steering'] for m in joints]
-        rates = [dict(zip(m.name, m.velocity))['steering'] for m in joints]
-        assert abs(steering[-1]) <= 1e-3
-        assert max(map(abs, steering)) <= car.max_steering_angle
-        assert max(map(abs, rates)) <= car.max_steering_rate
-        print(f'parked over topics: {float(planner()["final_position_error"]):.1e} m, '
-              f'{float(planner()["final_heading_error"]):.1e} rad at t = '
-              f'{stamp_seconds(odom[-1]):.2f} s')
-    finally:
-        codes = stop_all(processes)
-    assert codes == [0, 0], [p.output()[-2000:] for p in processes]

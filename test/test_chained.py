@@ -188,7 +188,8 @@ def test_the_closed_loop_reaches_the_goal_with_the_steering_straight(tolerance):
     """Commands held over 20 ms periods (50 Hz): within 1 mm and 1 mrad, steering straight,
     at the plan's end; a tolerance of 1e-6 takes a correction planned from the measured
     state. The held commands stay within the limits."""
-    steering, sim, speed, rate, steer_peak = closed_loop([1.0, 2.0, 0.3, 0.2], [-1.0, 0.5, -0.4], tolerance)
+    steering, sim, speed, rate, steer_peak = closed_loop([1.0, 2.0, 0.3, 0.2], [-1.0, 0.5, -0.4],
+                                                         tolerance)
     assert steering.status is Status.ARRIVED, steering.reason
     position, heading, steer = steering.errors(sim.state[:4])
     print(f'{tolerance}: {steering.corrections} corrections, {position:.1e} m, '

@@ -24,7 +24,8 @@ Murray–Sastry's steps, each returning the coordinates the earlier ones fixed:
    Δx4 = π a² b / (4 ω³).
 
 (The first bracket level moves x3, the second x4; the paper's Δ formulas, re-derived
-in the tests.) With the excursion E = a/ω of x1 (it swings over [0, 2E]), step 2 needs
+in the tests.) Every step runs on the clock σ (:class:`Step`): the same path, starting
+and ending at rest. With the excursion E = a/ω of x1 (it swings over [0, 2E]), step 2 needs
 b/ω = Δx3/(πE), the amplitude of x2, and step 3 b/(2ω) = 2Δx4/(πE²): a longer
 excursion steers less. The path of each step does not depend on its duration; the
 steering rate and the speed scale as 1/duration. So :func:`plan_car` takes the shortest
@@ -50,6 +51,7 @@ RATE_MARGIN = 1.02  # the durations leave 2 % to the steering-rate and speed lim
 NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step
 STEERING_GAIN = 0.3  # of the steering angle's error taken out per period (stable for
 #                     commands up to about four periods late)
+DEVIATION = (0.05, 0.25)  # m; rad: a measured state this far from the plan's is replanned
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
 
@@ -332,7 +334,9 @@ class CarSteering:
     later, its steps starting and ending at rest); at a plan's end, within ``tolerance``
     (position m, heading and steering rad) it has arrived, else a correction is planned
     from the measured state (at most ``max_corrections``; each one is smaller, the held
-    inputs' error being second order in the period)."""
+    inputs' error being second order in the period). A measured state farther than
+    ``DEVIATION`` from the plan's (commands lost or stalled) is replanned at once, a
+    correction too."""
 
     def __init__(self, limits: Limits, period: float, tolerance=(1e-3, 1e-3),
                  max_corrections: int = 6) -> None:
@@ -360,10 +364,22 @@ class CarSteering:
         return (math.hypot(state[0] - self.goal[0], state[1] - self.goal[1]),
                 abs(wrap(state[2] - self.goal[2])), abs(state[3]))
 
+    def _left_the_plan(self, time: float, state) -> bool:
+        """Whether the measured ``state`` is farther from the plan's than ``DEVIATION``."""
+        planned = self.plan.state(min(time - self.start, self.plan.duration))
+        return math.hypot(state[0] - planned[0], state[1] - planned[1]) > DEVIATION[0] or \
+            max(abs(wrap(state[2] - planned[2])), abs(state[3] - planned[3])) > DEVIATION[1]
+
     def command(self, time: float, state) -> tuple[float, float]:
         """(v, ω) to hold over [time, time + period) from the state measured at ``time``."""
         if self.status is not Status.MOVING:
             return 0.0, 0.0
+        if self._left_the_plan(time, state) and self.corrections < self.max_corrections:
+            self.corrections += 1  # a stalled planner, a simulator that ran on: replanned
+            try:
+                self._plan(time, state)
+            except PlanRefused:
+                return 0.0, 0.0
         if time - self.start >= self.plan.duration - 1e-9 * self.period:
             position, heading, steering = self.errors(state)
             if position <= self.tolerance[0] and max(heading, steering) <= self.tolerance[1]:
