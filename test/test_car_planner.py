@@ -74,7 +74,9 @@ class Pair:
                              f'{self.ns}: the car to arrive at {goal}',
                              progress=(lambda: len(self.odom)) if self.lockstep else None)
         odom_topic = f'{self.ns}/odom'
-        if self.lockstep:  # the last command, (0, 0), released one period; then it holds
+        if self.lockstep:  # the arrival's answer, (0, 0), releases one period; then it holds
+            arrived = answer['_stamp'].sec * 1_000_000_000 + answer['_stamp'].nanosec
+            self.probe.wait_stamp(odom_topic, arrived)
             rest = self.probe.settled(odom_topic)
         else:  # free-running: the car stopped by the (0, 0) answering the arrival
             arrived = self.odom[-1]

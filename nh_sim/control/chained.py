@@ -51,7 +51,6 @@ RATE_MARGIN = 1.02  # the durations leave 2 % to the steering-rate and speed lim
 NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step
 STEERING_GAIN = 0.3  # of the steering angle's error taken out per period (stable for
 #                     commands up to about four periods late)
-DEVIATION = (0.05, 0.25)  # m; rad: a measured state this far from the plan's is replanned
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
 
@@ -334,9 +333,7 @@ class CarSteering:
     later, its steps starting and ending at rest); at a plan's end, within ``tolerance``
     (position m, heading and steering rad) it has arrived, else a correction is planned
     from the measured state (at most ``max_corrections``; each one is smaller, the held
-    inputs' error being second order in the period). A measured state farther than
-    ``DEVIATION`` from the plan's (commands lost or stalled) is replanned at once, a
-    correction too."""
+    inputs' error being second order in the period)."""
 
     def __init__(self, limits: Limits, period: float, tolerance=(1e-3, 1e-3),
                  max_corrections: int = 6) -> None:
@@ -364,22 +361,10 @@ class CarSteering:
         return (math.hypot(state[0] - self.goal[0], state[1] - self.goal[1]),
                 abs(wrap(state[2] - self.goal[2])), abs(state[3]))
 
-    def _left_the_plan(self, time: float, state) -> bool:
-        """Whether the measured ``state`` is farther from the plan's than ``DEVIATION``."""
-        planned = self.plan.state(min(time - self.start, self.plan.duration))
-        return math.hypot(state[0] - planned[0], state[1] - planned[1]) > DEVIATION[0] or \
-            max(abs(wrap(state[2] - planned[2])), abs(state[3] - planned[3])) > DEVIATION[1]
-
     def command(self, time: float, state) -> tuple[float, float]:
         """(v, ω) to hold over [time, time + period) from the state measured at ``time``."""
         if self.status is not Status.MOVING:
             return 0.0, 0.0
-        if self._left_the_plan(time, state) and self.corrections < self.max_corrections:
-            self.corrections += 1  # a stalled planner, a simulator that ran on: replanned
-            try:
-                self._plan(time, state)
-            except PlanRefused:
-                return 0.0, 0.0
         if time - self.start >= self.plan.duration - 1e-9 * self.period:
             position, heading, steering = self.errors(state)
             if position <= self.tolerance[0] and max(heading, steering) <= self.tolerance[1]:
