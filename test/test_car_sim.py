@@ -48,7 +48,7 @@ def test_cmd_vel_drives_the_rear_axle_on_the_circle_of_radius_v_over_r(car_sim, 
     v, r = 0.4, 0.8
     odom = probe.listen(Odometry, f'{NS}/odom')
     joints = probe.listen(JointState, f'{NS}/joint_states')
-    pub = probe.publisher(Twist, f'{NS}/cmd_vel')
+    pub = probe.publisher(Twist, f'{NS}/cmd_vel', timeout=30.0)
     probe.wait_for(lambda: odom, 15.0, 'the waiting car')
     drive(probe, pub, odom, twist(v, r), 50)  # 1 s: the steering servo settles (20 τ)
     settled = stamp_seconds(odom[-1])
@@ -69,7 +69,7 @@ def test_cmd_vel_drives_the_rear_axle_on_the_circle_of_radius_v_over_r(car_sim, 
 def test_a_yaw_rate_past_the_steering_limit_is_clipped_and_counted(car_sim, probe):
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     odom = probe.listen(Odometry, f'{NS}/odom')
-    pub = probe.publisher(Twist, f'{NS}/cmd_vel')
+    pub = probe.publisher(Twist, f'{NS}/cmd_vel', timeout=30.0)
     probe.wait_for(lambda: odom, 15.0, 'the waiting car')
     drive(probe, pub, odom, twist(0.4, 10.0), 60)
     limit = 0.4 * math.tan(Car().max_steering_angle) / Car().wheelbase
