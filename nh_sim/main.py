@@ -17,9 +17,11 @@ from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, Generalis
                            HeisenbergSystem, RollerRacer, SatelliteRotor, TodaLattice,
                            UnicycleRotor, VerticalDisk)
 from nh_sim.models.bicycle import WhippleBicycle
+from nh_sim.models.car import Car
 from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
+from nh_sim.models.trailer import CarWithTrailers
 from nh_sim.nodes import guarded
 from nh_sim.nodes.guarded import destroy_nodes
 from nh_sim.nodes.parameters import ParameterError, mixed_lists_as_doubles, unknown_overrides
@@ -159,6 +161,8 @@ SIMULATORS = {
     'heisenberg_sim': HeisenbergSystem,
     'ball_sim': RollingBall,
     'bicycle_sim': WhippleBicycle,
+    'car_sim': Car,  # steering_input yaw_rate (the default)
+    'trailer_sim': CarWithTrailers,  # steering_input yaw_rate (the default)
 }
 
 sleigh_sim = simulator(ChaplyginSleigh, 'sleigh_sim')
@@ -198,6 +202,8 @@ rigid_body_sim = simulator(GeneralisedRigidBody, 'rigid_body_sim')
 
 
 rattleback_sim = chosen_simulator('rattleback_sim')  # shape: ellipsoid | paraboloid
+car_sim = chosen_simulator('car_sim')  # steering_input: yaw_rate | steering_rate
+trailer_sim = chosen_simulator('trailer_sim')  # steering_input: yaw_rate | steering_rate
 
 
 def gait_planner(args=None) -> int:

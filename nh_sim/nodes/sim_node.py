@@ -2,7 +2,8 @@
 
 Interface (DESIGN.md §2): ``cmd_vel`` (kinematic mode) or ``effort_cmd`` and
 ``effort_plan`` (dynamic mode; :mod:`nh_sim.effort_plan`) in; ``odom``, ``ground_truth``, ``joint_states``, ``markers``,
-``/diagnostics`` and optionally ``/clock`` out; ``~/reset`` and ``~/step`` services.
+``/diagnostics``, optionally ``/clock`` and the model's pose array (a car's
+``trailer_poses``) out; ``~/reset`` and ``~/step`` services.
 ``odom`` is the truth unless ``twist_noise_stddev`` makes it a noisy dead-reckoned
 reading (:mod:`nh_sim.odometry_noise`); ``ground_truth`` is always exact; ``markers``
 draws the shapes of :mod:`nh_sim.visuals`. Simulation time starts at 0, advances
@@ -26,8 +27,9 @@ import time
 from collections import Counter
 
 import numpy as np
+from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import Twist, TwistStamped
+from geometry_msgs.msg import PoseArray, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
@@ -147,6 +149,7 @@ class VehicleTopics:
         self.command_time = 0.0
         self.timed_out = True
         self.rejected = Counter()
+        self.clipped = Counter()  # (topic, limit): commands taken at a model's limit
         self.accepted = 0
         self.accepted_plans = 0
         self._plan = None        # the effort plan followed (nh_sim.effort_plan), if any
@@ -172,6 +175,9 @@ class VehicleTopics:
         self.joint_pub = (node.create_publisher(JointState, prefix + 'joint_states', QOS,
                                                 **events)
                           if model_class.joint_names else None)
+        self.poses_pub = (node.create_publisher(PoseArray, prefix + model_class.pose_array_topic,
+                                                QOS, **events)
+                          if model_class.pose_array_topic else None)
         self._subscription = None
         self._plan_subscription = None
         if mode == 'dynamic':
@@ -204,6 +210,8 @@ class VehicleTopics:
             self._node.get_logger().warning(f'rejected {self.prefix}{topic}: {reason}',
                                             throttle_duration_sec=1.0)
             return
+        if plan is None:
+            command = self._clip(topic, command)
         self.accepted += 1
         self._plan = plan
         self._set(command)
@@ -212,6 +220,16 @@ class VehicleTopics:
             self.command_time = max(self.command_time, plan.end_ns * 1e-9)
         self.timed_out = False
         self._node.command_received(self)
+
+    def _clip(self, topic: str, command):
+        """The command the model realises (:meth:`~nh_sim.models.base.Model.clipped`);
+        a command past a limit is counted under that limit and logged."""
+        command, limit = self._node.model.clipped(self._node.mode, command)
+        if limit is not None:
+            self.clipped[topic, limit] += 1
+            self._node.get_logger().warning(f'{self.prefix}{topic} clipped at {limit}',
+                                            throttle_duration_sec=1.0)
+        return command
 
     def _set(self, command) -> None:
         self.command = command
@@ -284,6 +302,9 @@ class VehicleTopics:
             if self._joints is None:
                 self._joints = msgs.JointStateBytes(self._model_class.joint_names)
             self.joint_pub.publish(self._joints.fill(outputs, efforts, stamp))
+        if self.poses_pub is not None:
+            self.poses_pub.publish(msgs.pose_array(frames[0], Time(sec=stamp[0], nanosec=stamp[1]),
+                                                   outputs.poses))
 
     def _publish_odometry(self, outputs, stamp, frames, covariances, time: float) -> None:
         key = (frames, tuple(covariances[0]), tuple(covariances[1]))
@@ -467,6 +488,15 @@ class SimNode(GuardedNode):
     def sim_time(self) -> float:
         return self._sim.time
 
+    @property
+    def model(self) -> Model:
+        """The model with the parameters in force."""
+        return self._model
+
+    @property
+    def mode(self) -> str:
+        return self._mode
+
     def _restart_tick(self) -> None:
         """The stepping timer, on the steady clock: one tick per publish period of wall
         time (none between ticks at real_time_factor 0)."""
@@ -648,9 +678,17 @@ class SimNode(GuardedNode):
             'callback_exceptions': str(self.callback_exception_count),
             'warnings': self.warning_text,
             'stepping': self._sim.stepping,
-        } | self._extra_diagnostics()
+        } | self._clipped_diagnostics() | self._extra_diagnostics()
         stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
+
+    def _clipped_diagnostics(self) -> dict:
+        """``clipped_<topic>_<limit>``: how many commands were taken at which limit."""
+        counts = Counter()
+        for vehicle in self._vehicles:
+            counts.update(vehicle.clipped)
+        return {f'clipped_{topic}_{limit}': str(count)
+                for (topic, limit), count in sorted(counts.items())}
 
     def _extra_diagnostics(self) -> dict:
         try:
