@@ -162,21 +162,30 @@ class Probe:
         ``~/reset``) are sent once."""
         clients = {name: self.node.create_client(srv_type, name) for name in requests}
         try:
+            # ``timeout`` bounds a stall: many nodes starting at once on a loaded machine come
+            # up (and answer) one by one, each late, none stuck
             self.wait_for(lambda: all(c.service_is_ready() for c in clients.values()),
-                          timeout, f'services {sorted(clients)}')
+                          timeout, f'services {sorted(clients)}',
+                          progress=lambda: sum(c.service_is_ready() for c in clients.values()))
             futures = {name: [clients[name].call_async(r)] for name, r in requests.items()}
             asked = time.monotonic()
 
+            def waiting() -> list[str]:
+                return [n for n, fs in futures.items() if not any(f.done() for f in fs)]
+
             def answered() -> bool:
                 nonlocal asked
-                waiting = [n for n, fs in futures.items() if not any(f.done() for f in fs)]
-                if waiting and srv_type in IDEMPOTENT_SERVICES \
+                unanswered = waiting()
+                if unanswered and srv_type in IDEMPOTENT_SERVICES \
                         and time.monotonic() - asked >= ASK_AGAIN_AFTER:
-                    for name in waiting:
+                    for name in unanswered:
                         futures[name].append(clients[name].call_async(requests[name]))
                     asked = time.monotonic()
-                return not waiting
-            self.wait_for(answered, timeout, f'the answers of {sorted(clients)}')
+                return not unanswered
+            try:
+                self.wait_for(answered, timeout, 'the answers', progress=lambda: len(waiting()))
+            except AssertionError as error:
+                raise AssertionError(f'{error} of {sorted(waiting())}') from None
             return {name: next(f for f in fs if f.done()).result()
                     for name, fs in futures.items()}
         finally:

@@ -47,20 +47,26 @@ def test_within_the_margin_the_pendulum_is_caught_and_past_it_lost(name):
     assert delayed_run(CartPendulum(), law, start, 1, periods + 2, PERIOD) > 0.05
 
 
+def held_within_and_lost_past(model, values, angle: int, period: float) -> None:
+    """From its equilibrium (EQUILIBRIA) tilted 0.02 rad in ``angle``, ``model`` under the
+    law of ``values`` at ``period`` stays within 0.02 rad with answers one period inside
+    the law's delay margin and leaves it two periods past."""
+    law = make_law(model, values)
+    state, coordinates = EQUILIBRIA[values['system']]
+    margin = law_delay_margin(model, law, state(values), coordinates, period)
+    periods = round(margin / period)
+    assert 1 <= periods < 64, margin
+    start = state(values) + np.eye(len(model.state_names))[angle] * 0.02
+    assert delayed_run(model, law, start, angle, periods - 1, period) < 0.02
+    assert delayed_run(model, law, start, angle, periods + 2, period) > 0.02
+
+
 @pytest.mark.parametrize('name', ['full', 'lqr'])
 def test_the_unicycle_within_its_margin_is_held_and_past_it_falls(name):
     """The same for the unicycle with rotor at 50 Hz, upright at its wheel rate, from a
     tilt of 0.02 rad: its loop (tilt, rates) leaves heading and position alone."""
-    model, period = UnicycleRotor(), 0.02
-    values = DEFAULTS | {'system': 'unicycle_rotor', 'law': name}
-    law = make_law(model, values)
-    state, coordinates = EQUILIBRIA['unicycle_rotor']
-    margin = law_delay_margin(model, law, state(values), coordinates, period)
-    periods = round(margin / period)
-    assert 1 <= periods < 64, margin
-    start = state(values) + np.eye(10)[0] * 0.02
-    assert delayed_run(model, law, start, 0, periods - 1, period) < 0.02
-    assert delayed_run(model, law, start, 0, periods + 2, period) > 0.02
+    held_within_and_lost_past(UnicycleRotor(), DEFAULTS | {'system': 'unicycle_rotor',
+                                                          'law': name}, 0, 0.02)
 
 
 def test_the_bicycle_within_its_margin_is_held_and_past_it_falls():
@@ -68,17 +74,9 @@ def test_the_bicycle_within_its_margin_is_held_and_past_it_falls():
     unstable there), from a roll of 0.02 rad: its loop (roll, steer, their rates) leaves
     position, yaw and the wheels alone."""
     from nh_sim.models.bicycle import WhippleBicycle
-    model, period = WhippleBicycle(), 0.02
-    values = DEFAULTS | model.parameter_values | {'system': 'bicycle', 'law': 'lqr',
-                                                  'bicycle_speed': 2.0}
-    law = make_law(model, values)
-    state, coordinates = EQUILIBRIA['bicycle']
-    margin = law_delay_margin(model, law, state(values), coordinates, period)
-    periods = round(margin / period)
-    assert 1 <= periods < 64, margin
-    start = state(values) + np.eye(11)[3] * 0.02
-    assert delayed_run(model, law, start, 3, periods - 1, period) < 0.02
-    assert delayed_run(model, law, start, 3, periods + 2, period) > 0.02
+    model = WhippleBicycle()
+    held_within_and_lost_past(model, DEFAULTS | model.parameter_values | {
+        'system': 'bicycle', 'law': 'lqr', 'bicycle_speed': 2.0}, 3, 0.02)
 
 
 def test_a_marginally_stable_law_has_no_margin_and_neutral_directions_do_not_count():
