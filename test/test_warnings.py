@@ -33,8 +33,10 @@ SPACES = {'sleigh_sim': 's', 'disk_sim': 'd', 'planner': 'p', 'satellite_sim': '
           'stabiliser': 't'}  # each node's namespace under NS
 
 
-def config(executable):
-    return ['--params-file', str(REPO / 'config' / f'{executable}.yaml')]
+def as_users_start(executable, *slip):
+    """``executable`` in its namespace under NS, from its shipped config, with ``slip``."""
+    return NodeProcess(executable, '-r', f'__ns:={NS}/{SPACES[executable]}', '--params-file',
+                       str(REPO / 'config' / f'{executable}.yaml'), *slip)
 
 
 @pytest.fixture(scope='module')
@@ -42,15 +44,12 @@ def started(module_probe):
     """sleigh_sim, disk_sim, the planner, and the satellite beside the cart's stabiliser: as
     users start them, from their shipped configs, with a slip each."""
     processes = {
-        'sleigh_sim': NodeProcess('sleigh_sim', '-r', f'__ns:={NS}/s', *config('sleigh_sim'),
-                                  '-p', 'mas:=2.0', '-p', 'initial_state:=[0, 0, 0, -0.5, 1]'),
-        'disk_sim': NodeProcess('disk_sim', '-r', f'__ns:={NS}/d', *config('disk_sim')),
-        'planner': NodeProcess('planner', '-r', f'__ns:={NS}/p', *config('planner'),
-                               '-p', 'max_sped:=1.0'),
-        'satellite_sim': NodeProcess('satellite_sim', '-r', f'__ns:={NS}/t',
-                                     *config('satellite_sim')),
-        'stabiliser': NodeProcess('stabiliser', '-r', f'__ns:={NS}/t', *config('stabiliser'),
-                                  '-p', 'kappa:=40.0'),
+        'sleigh_sim': as_users_start('sleigh_sim', '-p', 'mas:=2.0',
+                                     '-p', 'initial_state:=[0, 0, 0, -0.5, 1]'),
+        'disk_sim': as_users_start('disk_sim'),
+        'planner': as_users_start('planner', '-p', 'max_sped:=1.0'),
+        'satellite_sim': as_users_start('satellite_sim'),
+        'stabiliser': as_users_start('stabiliser', '-p', 'kappa:=40.0'),
     }
     diagnostics = module_probe.listen(DiagnosticArray, '/diagnostics')
     try:
