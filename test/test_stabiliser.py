@@ -36,6 +36,12 @@ CART = CartPendulum()
 PERIOD_NS = 10_000_000  # the probe's publish period: 100 Hz of stamp time
 CART_NS, SATELLITE_NS = '/test_stabiliser_cart', '/test_stabiliser_satellite'
 UNHEARD_NS = '/test_stabiliser_unheard'  # nobody subscribes its effort_cmd at first
+# Simulated spans over topics, each the shortest that shows the result, found with the
+# loops without ROS (nh_sim.control.closed_loop.run_closed_loop, the same laws and periods):
+CART_SPAN = 5.0  # s: |phi| < 3e-3 rad under the full law; without it past 1 rad at 0.3 s
+SATELLITE_SPAN = 12.0  # s: damped law worst 1.9 deg (1.93 over 30 s); off 89.9 deg by 10 s
+UNICYCLE_SPAN = 6.0  # s: tilt < 0.1 rad, the rotor rate settled to 4e-5 rad/s by 5 s;
+#                      without the law past 1 rad at 0.64 s (its largest, 1.2 rad, by then)
 
 
 def time_of(ns: int) -> Time:
@@ -180,10 +186,10 @@ def test_in_lockstep_the_answers_advance_time_and_catch_the_pendulum(cart):
     """From phi0 = 0.5 with no wall clock anywhere; two runs are bitwise identical."""
     def run(duration):
         return lockstep_run(cart, CART, [0.0, 0.5, 0.0, 0.0], lambda x: joints(*x), duration)
-    states, efforts = run(20.0)
+    states, efforts = run(CART_SPAN)
     law = make_law(CART, DEFAULTS | {'system': 'cart_pendulum'})
     worst, (s, phi) = np.max(np.abs(states[:, 1])), states[-1, :2]
-    print(f'lockstep from phi0 = 0.5: max |phi| {worst:.4f} rad, at 20 s |phi| '
+    print(f'lockstep from phi0 = 0.5: max |phi| {worst:.4f} rad, at {CART_SPAN} s |phi| '
           f'{abs(phi):.2e} rad, |s| {abs(s):.2e} m')
     assert worst < law.max_angle and abs(phi) < 0.01 and abs(s) < 0.02, (worst, s, phi)
     assert run(2.0)[1] == efforts[:200]
@@ -526,12 +532,12 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
         first = next(i for i in range(since[ns], len(measured[ns]))
                      if list(measured[ns][i].position) == [0.0, 0.5])
         t0 = stamp_seconds(measured[ns][first])
-        probe.wait_for(lambda: stamp_seconds(measured[ns][-1]) >= t0 + 20.0, 30.0,
-                       f'20 s of simulation of {ns}', progress=lambda: len(measured[ns]))
-        runs[ns] = [j for j in measured[ns][first:] if stamp_seconds(j) <= t0 + 20.0]
+        probe.wait_for(lambda: stamp_seconds(measured[ns][-1]) >= t0 + CART_SPAN, 30.0,
+                       f'{CART_SPAN} s of simulation of {ns}', progress=lambda: len(measured[ns]))
+        runs[ns] = [j for j in measured[ns][first:] if stamp_seconds(j) <= t0 + CART_SPAN]
     worst = max(abs(j.position[1]) for j in runs[full])
     s, phi = runs[full][-1].position
-    print(f'cart-pendulum from phi0 = 0.5: max |phi| {worst:.4f} rad, at 20 s '
+    print(f'cart-pendulum from phi0 = 0.5: max |phi| {worst:.4f} rad, at {CART_SPAN} s '
           f'|phi| {abs(phi):.2e} rad, |s| {abs(s):.2e} m')
     law = make_law(CART, DEFAULTS | {'system': 'cart_pendulum'})
     assert worst < law.max_angle  # never left the law's domain
@@ -543,13 +549,14 @@ def test_cart_pendulum_caught_by_the_full_law_and_falls_without(processes, probe
 def test_satellite_middle_axis_spin_in_lockstep_held_by_the_rotor_law(driven):
     """The undamped rotor law is only Lyapunov stable: a delay of a few periods lets the
     spin drift (over a free-running simulator at 4 x real time with a load of 6 on 2
-    cores: 4 to 12 deg). In lockstep there is no delay: 30 s at 50 Hz, as the sampled
-    loop without transport gives (1.54 deg)."""
+    cores: 4 to 12 deg). In lockstep there is no delay: SATELLITE_SPAN at 50 Hz, as the
+    sampled loop without transport gives (1.54 deg over 30 s)."""
     sat = driven[0][SATELLITE_NS]
     model = SatelliteRotor()
     states, _ = lockstep_run(
         sat, model, [1.0, 0.0, 0.0, 0.0, 0.01, 1.0, 0.01, 0.0, 0.0],
-        lambda x: satellite(q=x[:4], w=x[4:7], rotor=x[7:9]), 30.0, period_ns=20_000_000)
+        lambda x: satellite(q=x[:4], w=x[4:7], rotor=x[7:9]), SATELLITE_SPAN,
+        period_ns=20_000_000)
     worst = max(axis_deviation(model, x) for x in states)
     print(f'satellite in lockstep, rotor law: worst deviation {worst:.2f} deg')
     assert worst < 5.0
@@ -575,7 +582,7 @@ def test_satellite_middle_axis_spin_held_by_the_damped_rotor_law_and_lost_withou
     by other work delayed the measurements enough to reach 7 degrees). The held pair is
     started as users start it: stabiliser with config/stabiliser_satellite.yaml beside
     satellite_sim with config/satellite_sim.yaml (lock-step and 4 x real time added).
-    Once both stabilisers answer, the simulators are reset and 30 s of simulation time
+    Once both stabilisers answer, the simulators are reset and SATELLITE_SPAN of simulation time
     from the reset message on are judged."""
     laws = {'/test_satellite_full': 'full', '/test_satellite_off': 'off'}
     initial = shipped_parameters('satellite_sim')['initial_state']
@@ -602,9 +609,9 @@ def test_satellite_middle_axis_spin_held_by_the_damped_rotor_law_and_lost_withou
         runs[ns] = next(i for i in range(since, len(odom[ns])) if is_initial(odom[ns][i]))
     for ns, first in runs.items():
         t0 = stamp_seconds(odom[ns][first])
-        probe.wait_for(lambda: stamp_seconds(odom[ns][-1]) >= t0 + 30.0, 30.0,
-                       f'30 s of simulation of {ns}', progress=lambda: len(odom[ns]))
-        runs[ns] = [o for o in odom[ns][first:] if stamp_seconds(o) <= t0 + 30.0]
+        probe.wait_for(lambda: stamp_seconds(odom[ns][-1]) >= t0 + SATELLITE_SPAN, 30.0,
+                       f'{SATELLITE_SPAN} s of simulation of {ns}', progress=lambda: len(odom[ns]))
+        runs[ns] = [o for o in odom[ns][first:] if stamp_seconds(o) <= t0 + SATELLITE_SPAN]
     worst = {ns: max(middle_axis_deviation(o) for o in run) for ns, run in runs.items()}
     print(f'satellite: worst deviation from the middle axis {worst}')
     assert worst['/test_satellite_full'] < 5.0 and worst['/test_satellite_off'] > 45.0, worst
@@ -614,9 +621,9 @@ def test_unicycle_kept_upright_in_lockstep_by_the_default_law_and_falls_without(
                                                                                   probe):
     """From tilt 0.1 rad at half the critical wheel rate, unicycle_rotor_sim in lockstep
     as fast as possible (deterministic): the default law (full) keeps |θ| < 0.2 rad for
-    30 s of simulation with the rotor rate bounded, and answers two efforts [u_psi,
-    u_chi]; with law off (zeros answered) it falls: past 1 rad within 30 s (the free disk's
-    reduced orbits are periodic (Vierkandt): from here it swings out to 1.2 rad and back,
+    UNICYCLE_SPAN of simulation with the rotor rate bounded, and answers two efforts
+    [u_psi, u_chi]; with law off (zeros answered) it falls: past 1 rad within UNICYCLE_SPAN
+    (the free disk's reduced orbits are periodic (Vierkandt): from here it swings out to 1.2 rad and back,
     short of the ground at pi/2 - 0.02 where the simulator would stop)."""
     model = UnicycleRotor()
     x0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5 * model.critical_wheel_rate, 0.0]
@@ -632,19 +639,21 @@ def test_unicycle_kept_upright_in_lockstep_by_the_default_law_and_falls_without(
         processes.append(started('unicycle_rotor_sim', ns, lockstep=True, real_time_factor=0.0,
                                  publish_rate=100.0, initial_state=x0))
     full, off = measured['/test_unicycle_full'], measured['/test_unicycle_off']
-    probe.wait_for(lambda: full and stamp_seconds(full[-1]) >= 30.0, 30.0,
-                   '30 s of simulation under the full law', progress=lambda: len(full))
-    probe.wait_for(lambda: off and stamp_seconds(off[-1]) >= 30.0, 30.0, '30 s without law',
-                   progress=lambda: len(off))
-    fallen = max(abs(j.position[2]) for j in off if stamp_seconds(j) <= 30.0)
-    run = [j for j in full if stamp_seconds(j) <= 30.0]
+    probe.wait_for(lambda: full and stamp_seconds(full[-1]) >= UNICYCLE_SPAN, 30.0,
+                   f'{UNICYCLE_SPAN} s of simulation under the full law',
+                   progress=lambda: len(full))
+    probe.wait_for(lambda: off and stamp_seconds(off[-1]) >= UNICYCLE_SPAN, 30.0,
+                   f'{UNICYCLE_SPAN} s without law', progress=lambda: len(off))
+    fallen = max(abs(j.position[2]) for j in off if stamp_seconds(j) <= UNICYCLE_SPAN)
+    run = [j for j in full if stamp_seconds(j) <= UNICYCLE_SPAN]
     tilt = np.array([j.position[2] for j in run])
     rotor_rate = np.array([j.velocity[1] for j in run])
     print(f'unicycle over topics, law full: max |theta| {np.max(np.abs(tilt)):.4f} rad, '
-          f'at 30 s theta {tilt[-1]:.5f} rad, max |rotor rate| {np.max(np.abs(rotor_rate)):.3f}'
-          f' rad/s (at 30 s {rotor_rate[-1]:.3f}); {len(run)} stamps')
+          f'at {UNICYCLE_SPAN} s theta {tilt[-1]:.5f} rad, max |rotor rate| '
+          f'{np.max(np.abs(rotor_rate)):.3f} rad/s (at {UNICYCLE_SPAN} s '
+          f'{rotor_rate[-1]:.3f}); {len(run)} stamps')
     assert np.max(np.abs(tilt)) < 0.2 and np.max(np.abs(rotor_rate)) < 20.0
     assert abs(rotor_rate[-1] - rotor_rate[-100]) < 0.05  # settled: no spin-up
     assert all(len(e.data) == 2 for e in efforts) and any(e.data[1] != 0.0 for e in efforts)
-    print(f'law off: max |theta| {fallen:.3f} rad within 30 s')
+    print(f'law off: max |theta| {fallen:.3f} rad within {UNICYCLE_SPAN} s')
     assert fallen > 1.0

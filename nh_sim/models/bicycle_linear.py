@@ -20,7 +20,6 @@ import math
 from typing import Mapping
 
 import numpy as np
-from scipy.optimize import brentq
 
 from nh_sim.mechanics.systems import WHIPPLE_BICYCLE
 from nh_sim.models.generated import whipple_bicycle_linear as _generated
@@ -128,6 +127,7 @@ class LinearBicycle:
     def crossings(self, speeds=np.linspace(0.01, 10.0, 1000), xtol=1e-14):
         """[(speed, kind)]: where an eigenvalue's real part changes sign on ``speeds``,
         kind 'weave' (a complex pair) or 'capsize' (a real eigenvalue), refined by brentq."""
+        from scipy.optimize import brentq  # here: importing scipy.optimize costs every start 0.5 s
         largest = [max(self.eigenvalues(v).real) for v in speeds]
         found = []
         for a, b, fa, fb in zip(speeds[:-1], speeds[1:], largest[:-1], largest[1:]):
