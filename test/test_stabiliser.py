@@ -623,8 +623,8 @@ def test_unicycle_kept_upright_in_lockstep_by_the_default_law_and_falls_without(
     as fast as possible (deterministic): the default law (full) keeps |θ| < 0.2 rad for
     UNICYCLE_SPAN of simulation with the rotor rate bounded, and answers two efforts
     [u_psi, u_chi]; with law off (zeros answered) it falls: past 1 rad within UNICYCLE_SPAN
-    (the free disk's reduced orbits are periodic (Vierkandt): from here it swings out to 1.2 rad and back,
-    short of the ground at pi/2 - 0.02 where the simulator would stop)."""
+    (the free disk's reduced orbits are periodic (Vierkandt): from here it swings out to
+    1.2 rad and back, short of the ground at pi/2 - 0.02 where the simulator would stop)."""
     model = UnicycleRotor()
     x0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.5 * model.critical_wheel_rate, 0.0]
     laws = {'/test_unicycle_full': 'full', '/test_unicycle_off': 'off'}
