@@ -19,7 +19,7 @@ from nh_sim.nodes.stabiliser_node import SPECS, make_law
 from rosutil import (NodeProcess, diagnostics_of, goal_msg, stamp_seconds, started, stop_all,
                      wait_answer)
 
-JUDGED_AT = 5.0  # s of simulation time: the full law has |phi| ~ 3e-3 rad by then
+JUDGED_AT = 4.0  # s of simulation time: the full law has |phi| ~ 3e-3 rad, |s| ~ 4e-3 m by then
 CART_CONFIG = ('--params-file', 'config/cart_pendulum_sim.yaml')
 STABILISER_CONFIG = ('--params-file', 'config/stabiliser.yaml')
 LAW = make_law(CartPendulum(), {s.name: s.default for s in SPECS} | {'system': 'cart_pendulum'})

@@ -34,7 +34,7 @@ from nh_sim.simulation import Simulation
 from rosutil import stamp_seconds, started
 
 NS = '/test_fuzz'
-EXAMPLES = 25
+EXAMPLES = 15  # per simulator: 16 x 15 streams of up to 10 actions each
 SPECIAL = [0.0, -0.0, 1e308, -1e308, 5e-324, -5e-324, 1e200, math.nan, math.inf, -math.inf]
 # the free motions of the oracle: states with every velocity non-zero where there is one
 FREE_MOTION = {

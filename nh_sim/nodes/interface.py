@@ -136,9 +136,13 @@ def _started(overrides: dict[str, str], ros_args=()):
     (:func:`private_domain`): the nodes built here are never spun, and nothing else
     should discover them (a participant destroyed while another one in the process or
     beside it is discovering it once hung Fast DDS 2.14's ``set_listener`` for good: seen
-    in test_user_starts, with the probe's participant in the same process)."""
+    in test_user_starts, with the probe's participant in the same process). Stepping is
+    not compiled for them (``NH_SIM_COMPILE=0`` meanwhile): a node never spun needs no
+    machine code, and compiling took half of a docs build."""
     import rclpy
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    compiling = os.environ.get('NH_SIM_COMPILE')
+    os.environ['NH_SIM_COMPILE'] = '0'
     args = ['nh_sim', '--ros-args', '--log-level', 'warn', '-r', f'__ns:={NAMESPACE}']
     for name, value in overrides.items():
         args += ['-p', f'{name}:={value}']
@@ -147,6 +151,10 @@ def _started(overrides: dict[str, str], ros_args=()):
         yield
     finally:
         rclpy.try_shutdown()
+        if compiling is None:
+            del os.environ['NH_SIM_COMPILE']
+        else:
+            os.environ['NH_SIM_COMPILE'] = compiling
 
 
 def _endpoints(node, node_name: str) -> list[Endpoint]:
