@@ -47,6 +47,7 @@ setup(
     description='Simulators and controllers for nonholonomic systems (Bloch, ch. 1) on ROS 2',
     license='Apache-2.0',
     entry_points={
-        'console_scripts': [f'{name} = nh_sim.main:{name}' for name in executables],
+        # nh_sim.console: a Ctrl-C during the imports is a request to stop, not lost
+        'console_scripts': [f'{name} = nh_sim.console:{name}' for name in executables],
     },
 )

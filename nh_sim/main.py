@@ -12,6 +12,7 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
+from nh_sim import console
 from nh_sim.mechanics.yaml_system import SystemFileError
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            HeisenbergSystem, RollerRacer, SatelliteRotor, TodaLattice,
@@ -66,7 +67,7 @@ class StopRequest:
     file) interrupts the build."""
 
     def __init__(self) -> None:
-        self.signals: list[int] = []
+        self.signals: list[int] = list(console.EARLY)  # those during the imports
         self.building = True
         for signum in (signal.SIGINT, signal.SIGTERM):
             signal.signal(signum, self._handle)
@@ -95,6 +96,8 @@ def run_node(executable: str, make_node, args=None) -> int:
     """
     faulthandler.enable()  # a crash in native code still says where (stderr)
     stop = StopRequest()
+    if stop.requested:  # during the imports (nh_sim.console): nothing to build or end
+        return 0
     node, executor, code = None, None, 0
     try:
         try:

@@ -79,3 +79,26 @@ def test_a_teardown_stuck_outside_the_gil_ends_with_one_line_and_code_0(probe, t
     assert process.returncode == 0, output
     assert output.splitlines()[-1] == expected, output
     assert 'Timeout' not in output and 'Traceback' not in output, output
+
+
+# disk_sim as its console script starts it, sent SIGINT exactly while nh_sim.main imports
+# rclpy (the imports' half second, when a Ctrl-C used to be lost inside an import)
+INTERRUPTED_IMPORT = '''
+import os, signal, sys
+class Interrupt:
+    def find_spec(self, name, path=None, target=None):
+        if name == 'rclpy':
+            sys.meta_path.remove(self)
+            os.kill(os.getpid(), signal.SIGINT)
+        return None
+sys.meta_path.insert(0, Interrupt())
+from nh_sim.console import disk_sim
+sys.exit(disk_sim())
+'''
+
+
+def test_a_ctrl_c_during_the_imports_ends_the_executable_with_code_0(tmp_path):
+    process = subprocess.run([sys.executable, '-c', INTERRUPTED_IMPORT],
+                             capture_output=True, text=True, timeout=60.0, cwd=tmp_path)
+    assert process.returncode == 0, process.stderr
+    assert process.stdout == process.stderr == ''  # no traceback, no node was built
