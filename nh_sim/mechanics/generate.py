@@ -86,7 +86,7 @@ class Block:
         names = sp.numbered_symbols(prefix)
         self._hoisted = {}
         self._names = names
-        hoisted = [self._hoist(sp.sympify(e)) for e in outputs]
+        hoisted = [self._hoist(sp.sympify(e))[0] for e in outputs]
         definitions = list(self._hoisted.items())
         replacements, reduced = sp.cse([e for e, _ in definitions] + hoisted, symbols=names)
         assignments = list(replacements) + [(symbol, e) for (_, symbol), e
@@ -122,30 +122,38 @@ class Block:
     def level(self, expression):
         return max((self.levels.get(s, 0) for s in expression.free_symbols), default=0)
 
-    def _name(self, expression):
+    def _name(self, expression, level):
+        """``expression`` (of ``level``) as a name of its own, or itself if an atom."""
         if expression.is_Atom or (expression.is_Mul and len(expression.args) == 2
                                   and expression.args[0] == -1 and expression.args[1].is_Atom):
             return expression
         if expression not in self._hoisted:
             self._hoisted[expression] = next(self._names)
-            self.levels[self._hoisted[expression]] = self.level(expression)
+            self.levels[self._hoisted[expression]] = level
         return self._hoisted[expression]
 
     def _hoist(self, expression):
+        """(``expression`` with its lower-level parts named, its level). The level is
+        carried up from the arguments, as :meth:`level` would find it from the free
+        symbols (asking each subexpression for its free symbols again made this
+        quadratic in the depth: most of a rattleback file's generation)."""
         if expression.is_Atom:
-            return expression
-        top = self.level(expression)
-        args = [self._hoist(a) for a in expression.args]
+            return expression, self.levels.get(expression, 0)
+        hoisted = [self._hoist(a) for a in expression.args]
+        top = max((level for _, level in hoisted), default=0)
         if isinstance(expression, (sp.Add, sp.Mul)) and top > 0:
-            low = [a for a in args if self.level(a) < top]
-            high = [a for a in args if self.level(a) == top]
+            low = [(a, level) for a, level in hoisted if level < top]
+            args = [a for a, level in hoisted if level == top]
             if len(low) > 1:
-                args = high + [self._name(expression.func(*low))]
+                args.append(self._name(expression.func(*(a for a, _ in low)),
+                                       max(level for _, level in low)))
             else:
-                args = high + [self._name(a) for a in low]
+                args += [self._name(a, level) for a, level in low]
         elif top > 0:
-            args = [self._name(a) if self.level(a) < top else a for a in args]
-        return expression.func(*args)
+            args = [self._name(a, level) if level < top else a for a, level in hoisted]
+        else:
+            args = [a for a, _ in hoisted]
+        return expression.func(*args), top
 
     def lines(self, printer, level, rename=None):
         rename = rename or {}
