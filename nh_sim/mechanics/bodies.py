@@ -128,6 +128,11 @@ class BodiesDeclaration:
         return tuple(name for name, _ in self.inputs)
 
     @property
+    def state_names(self) -> tuple[str, ...]:
+        """The coordinates, then the speeds."""
+        return (*self.coordinates, *(name for name, _ in self.speeds))
+
+    @property
     def dependent(self) -> tuple[str, ...]:
         """The coordinates that the holonomic constraints fix, in their order."""
         return tuple(w.dependent for w in self.wheels if w.dependent) + tuple(

@@ -15,6 +15,10 @@ C (the no-slip rows, then the holonomic gradients), ``dynamics`` (M, h, the drif
 declared points and each wheel's axle, ground components); the holonomic constraints
 are the linear module's ``holonomic``.
 
+A system file's module (:func:`generate_file`, :mod:`nh_sim.mechanics.yaml_system`) is
+the nonlinear one with ``holonomic`` and ``body_inertias`` (each body's mass and inertia
+entries, so that a model checks them at any parameter values) in it.
+
 Written by ``python -m nh_sim.mechanics.generate`` to ``nh_sim/models/generated/``.
 """
 
@@ -101,8 +105,8 @@ def _rows(shape):
     return lambda printed: _matrix(printed, shape)
 
 
-def generate_motion(declaration: BodiesDeclaration) -> str:
-    """The source of the nonlinear module (module docstring)."""
+def _motion_module(declaration: BodiesDeclaration) -> Module:
+    """The closures of the nonlinear module (module docstring)."""
     k = kinematics(declaration)
     module = Module(declaration, types.SimpleNamespace(parameters=k.parameters))
     q, q_dot = ('coordinates', k.q), ('velocities', k.q_dot)
@@ -134,6 +138,12 @@ def generate_motion(declaration: BodiesDeclaration) -> str:
     module.closure('drawing', f'The ground components of the points {tuple(names)}, then of '
                    'the wheels\' axles, as tuples.', [q], [e for v in vectors for e in v],
                    _rows((len(vectors), 3)))
+    return module
+
+
+def generate_motion(declaration: BodiesDeclaration) -> str:
+    """The source of the nonlinear module (module docstring)."""
+    module = _motion_module(declaration)
     header = (f'"""{declaration.title}: its nonlinear equations.\n\n'
               f'Generated from the declaration {declaration.name!r} in nh_sim.mechanics.systems\n'
               'by `python -m nh_sim.mechanics.generate`. Do not edit: test/test_bicycle.py\n'
@@ -141,5 +151,24 @@ def generate_motion(declaration: BodiesDeclaration) -> str:
               f'Coordinates {tuple(declaration.coordinates)}; each function takes the '
               f'parameters\n{tuple(module.parameter_names)} and returns a closure.\n'
               '"""\n\n# flake8: noqa\n'
+              f'from math import {", ".join(MATH)}  # noqa: F401\n')
+    return header + '\n\n' + '\n\n\n'.join(module.chunks) + '\n'
+
+
+def generate_file(declaration: BodiesDeclaration, origin: str) -> str:
+    """The source of a system file's module: the nonlinear closures, ``holonomic`` (if it
+    has holonomic constraints) and ``body_inertias``; ``origin`` opens its docstring."""
+    k = kinematics(declaration)
+    module = _motion_module(declaration)
+    if k.holonomic:
+        _holonomic(module)
+    entries = [e for b in declaration.bodies for e in (
+        k.parse(b.mass, f'body {b.name}: its mass'),
+        *(k.parse(i, f'body {b.name}: its inertia') for i in b.inertia))]
+    module.closure('body_inertias', '(mass, xx, yy, zz, xy, yz, zx) of each body '
+                   f'{tuple(b.name for b in declaration.bodies)}, as tuples.', [], entries,
+                   _rows((len(declaration.bodies), 7)))
+    header = (f'"""{origin}\n\n{declaration.title}: its nonlinear equations.\n"""\n\n'
+              '# flake8: noqa\n'
               f'from math import {", ".join(MATH)}  # noqa: F401\n')
     return header + '\n\n' + '\n\n\n'.join(module.chunks) + '\n'

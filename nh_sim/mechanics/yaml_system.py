@@ -43,8 +43,9 @@ from pathlib import Path
 
 import yaml
 
-from nh_sim.mechanics import expressions
+from nh_sim.mechanics import expressions, yaml_bodies
 from nh_sim.mechanics.attitude import FRAMES, Attitude, AttitudeDeclaration
+from nh_sim.mechanics.bodies import BodiesDeclaration
 from nh_sim.mechanics.declaration import Declaration, Parameter
 
 TWIST_SYMBOLS = {'linear_x': 'linear.x', 'linear_y': 'linear.y', 'linear_z': 'linear.z',
@@ -54,7 +55,7 @@ POSE_FIELDS = ('x', 'y', 'yaw')
 MODES = ('dynamic', 'kinematic', 'prescribed')
 KEYS = ('name', 'title', 'coordinates', 'parameters', 'kinetic', 'potential', 'dissipation',
         'constraints', 'speeds', 'inputs', 'definitions', 'odometry', 'joints', 'kinematic',
-        'modes', 'prescribed', 'attitudes', 'kept')
+        'modes', 'prescribed', 'attitudes', 'kept', *yaml_bodies.KEYS)
 ATTITUDE_KEYS = ('frame', 'quaternion', 'matrix', 'body', 'spatial')
 REQUIRED = ('coordinates', 'kinetic', 'speeds')
 PARAMETER_KEYS = ('symbol', 'default', 'range', 'unit', 'meaning', 'note')
@@ -112,6 +113,11 @@ class _Reader:
 
     def fail(self, node, reason: str):
         raise SystemFileError.at(self.path, node.start_mark.line + 1, reason)
+
+    def fail_at(self, section: str, key, reason: str):
+        """Refused on the line recorded for (section, key), else the section's."""
+        line = self.lines.get((section, key), self.lines.get((section, None), 1))
+        raise SystemFileError.at(self.path, line, reason)
 
     def mapping(self, node, what: str) -> list[tuple[str, object, object]]:
         """[(key, key node, value node)], keys unique scalars."""
@@ -262,7 +268,8 @@ def load(path, reserved_parameters=()) -> SystemFile:
             reader.fail(key_node, f'unknown key {key!r} (known: {", ".join(KEYS)})')
         sections[key] = (key_node, value)
         reader.lines[key, None] = key_node.start_mark.line + 1
-    for key in REQUIRED:
+    bodies = 'bodies' in sections
+    for key in REQUIRED if not bodies else ('coordinates', 'speeds'):
         if key not in sections:
             raise SystemFileError.at(path, 1, f'the system file needs {key!r}')
 
@@ -320,7 +327,13 @@ def load(path, reserved_parameters=()) -> SystemFile:
         else ()
     timed = _uses_time([fields['kinetic'], fields['potential'], fields['dissipation'],
                         *constraints, *(t for _, t in (*speeds, *inputs, *definitions))])
-    if attitudes or timed:  # Hamel's equations (nh_sim.mechanics.derive_attitude)
+    if bodies:  # rigid bodies (nh_sim.mechanics.derive_bodies)
+        declaration = yaml_bodies.declaration(
+            reader, sections, name, title, coordinates, parameters, speeds, inputs, definitions)
+    elif any(key in sections for key in yaml_bodies.KEYS):
+        key = next(key for key in yaml_bodies.KEYS if key in sections)
+        reader.fail(sections[key][0], f'the section {key} needs the section bodies')
+    elif attitudes or timed:  # Hamel's equations (nh_sim.mechanics.derive_attitude)
         for key in ('kinematic', 'prescribed'):
             if key in sections:
                 reader.fail(sections[key][0], f'the section {key} is not available with '
@@ -368,22 +381,26 @@ def load(path, reserved_parameters=()) -> SystemFile:
                 reader.fail(node, f'{mode!r} is not one of {list(MODES)} (once each)')
             if mode == 'kinematic' and not kinematic:
                 reader.fail(node, 'the kinematic mode needs the section kinematic')
-            if mode == 'prescribed' and not declaration.prescribed:
+            if mode == 'prescribed' and not getattr(declaration, 'prescribed', ()):
                 reader.fail(node, 'the prescribed mode needs the section prescribed')
             modes.append(mode)
         if not modes:
             reader.fail(sections['modes'][1], 'at least one mode is needed')
     else:
         modes = ['dynamic', 'kinematic'] if kinematic else ['dynamic']
-        modes += ['prescribed'] if declaration.prescribed else []
+        modes += ['prescribed'] if getattr(declaration, 'prescribed', ()) else []
     system = SystemFile(path, text, declaration, pose, joints, kinematic, tuple(modes),
                         dict(reader.lines))
     _check_names(system)
     velocities = len(declaration.velocities)
     kind, one = ('velocities', 'velocity') if attitudes else ('coordinates', 'coordinate')
+    counted = ''
+    if bodies:  # two no-slip rows per wheel and the holonomic constraints
+        constraints = [None] * (2 * len(declaration.wheels) + len(declaration.dependent))
+        counted = ' (two per wheel, one per dependent coordinate)'
     if len(constraints) + len(speeds) != velocities:
         raise system.error('speeds', None,
-                           f'{len(constraints)} constraints and {len(speeds)} speeds for '
+                           f'{len(constraints)} constraints{counted} and {len(speeds)} speeds for '
                            f'{velocities} {kind}: a chart needs one speed per '
                            f'{one} that the constraints leave free')
     return system
@@ -494,6 +511,9 @@ def check(system: SystemFile) -> None:
                                'choose another')
     if isinstance(d, AttitudeDeclaration):
         _check_hamel(system)
+        return
+    if isinstance(d, BodiesDeclaration):
+        yaml_bodies.check(system)
         return
 
     definitions = dict(d.definitions)
@@ -721,13 +741,17 @@ def _reason(error) -> str:
 
 def source(system: SystemFile, origin: str) -> str:
     """The generated module: :func:`nh_sim.mechanics.generate.generate` plus ``outputs``
-    (pose, body twist, joint positions and velocities) and ``kinematic_speeds``."""
+    (pose, body twist, joint positions and velocities) and ``kinematic_speeds``; with
+    bodies, :func:`nh_sim.mechanics.generate_bodies.generate_file`."""
     import sympy as sp
 
     from nh_sim.mechanics.derive import parser, simplified
     from nh_sim.mechanics.generate import generate
 
     d = system.declaration
+    if isinstance(d, BodiesDeclaration):
+        from nh_sim.mechanics.generate_bodies import generate_file
+        return generate_file(d, origin)
 
     def extra(module):
         eq = module.eq
@@ -882,9 +906,10 @@ def cache_key(system: SystemFile) -> str:
     digest = hashlib.sha256(system.text.encode())
     digest.update(version.encode())
     here = Path(__file__).resolve().parent
-    for name in ('attitude.py', 'declaration.py', 'derive.py', 'derive_attitude.py',
-                 'expressions.py', 'generate.py', 'generate_attitude.py', 'prescribed.py',
-                 'yaml_system.py'):
+    for name in ('attitude.py', 'bodies.py', 'declaration.py', 'derive.py',
+                 'derive_attitude.py', 'derive_bodies.py', 'expressions.py', 'generate.py',
+                 'generate_attitude.py', 'generate_bodies.py', 'prescribed.py',
+                 'yaml_bodies.py', 'yaml_system.py'):
         digest.update((here / name).read_bytes())
     return digest.hexdigest()
 
@@ -915,7 +940,8 @@ def compiled(system: SystemFile, directory: Path | None = None, log=None):
         check(system)  # a malformed file: one line, nothing logged before it
         d = system.declaration
         log.info(f'{system.path}: deriving {d.name} ({len(d.coordinates)} coordinates '
-                 f'{list(d.coordinates)}, {len(d.constraints)} constraints) ...')
+                 f'{list(d.coordinates)}, {len(getattr(d, "constraints", d.wheels))} '
+                 f'{"constraints" if hasattr(d, "constraints") else "wheels"}) ...')
         started = time.monotonic()
         shown = system.path.replace('\\', '/').replace('"""', "'''")  # inside a docstring
         origin = (f'Generated by declared_sim from {shown}\n(sha256 of the file, '

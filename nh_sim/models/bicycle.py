@@ -32,18 +32,16 @@ import math
 import numpy as np
 
 from nh_sim.mechanics.systems import WHIPPLE_BICYCLE
-from nh_sim.models.base import Model, Outputs
+from nh_sim.models.base import Outputs
 from nh_sim.models.bicycle_linear import problem
 from nh_sim.models.bicycle_pitch import PitchSolver
 from nh_sim.models.declared import declared_parameters
 from nh_sim.models.generated import whipple_bicycle as _generated
+from nh_sim.models.multibody import BodiesModel
 from nh_sim.rotations import about_x, about_z, from_rotation_vector, multiply
 
 COORDINATES = WHIPPLE_BICYCLE.coordinates
 SPEEDS = tuple(name for name, _ in WHIPPLE_BICYCLE.speeds)
-INDEPENDENT = tuple(COORDINATES.index(rate[:-len('_dot')]) for _, rate in
-                    WHIPPLE_BICYCLE.speeds)
-DEPENDENT = tuple(i for i in range(len(COORDINATES)) if i not in INDEPENDENT)
 PITCH = COORDINATES.index('pitch')
 FALL_ROLL = 1.2  # rad: the rear frame rolled this far is on the ground (a fall)
 
@@ -55,10 +53,11 @@ def fall(roll: float) -> str | None:
     return None
 
 
-class WhippleBicycle(Model):
+class WhippleBicycle(BodiesModel):
     """The Whipple bicycle; defaults: the benchmark bicycle (Table 1 of the paper)."""
 
-    default_integrator = 'dopri5'
+    declaration = WHIPPLE_BICYCLE
+    generated = _generated
     name = 'bicycle'  # its simulator is bicycle_sim (a controller's plant_node)
     parameters = declared_parameters(WHIPPLE_BICYCLE)
     state_names = (*COORDINATES, *SPEEDS)
@@ -67,10 +66,7 @@ class WhippleBicycle(Model):
 
     def __init__(self, **values: float) -> None:
         super().__init__(**values)
-        bound = self.parameter_values
-        object.__setattr__(self, '_pitch', PitchSolver(**bound))
-        for name in ('constraint_matrix', 'dynamics', 'input_matrix', 'energy', 'drawing'):
-            object.__setattr__(self, f'_{name}', getattr(_generated, name)(**bound))
+        object.__setattr__(self, '_pitch', PitchSolver(**self.parameter_values))
 
     @classmethod
     def consistency_problem(cls, values):
@@ -84,57 +80,14 @@ class WhippleBicycle(Model):
         state[self.state_names.index('rear_wheel_rate')] = 5.0 / self.rear_wheel_radius
         return state
 
-    def state_problem(self, x):
-        reason = super().state_problem(x)
-        if reason is None:
-            try:
-                self._pitch.pitch(x[3], x[5], x[PITCH])
-            except ValueError as error:
-                return str(error)
-        return reason
-
-    def coordinates(self, x) -> list[float]:
-        """q with the pitch on the holonomic constraint's root near x's pitch."""
-        q = [float(v) for v in x[:8]]
+    def put_on_constraints(self, q):
+        """q with the pitch on the holonomic constraint's root near q's pitch (the
+        one-coordinate Newton of :class:`~nh_sim.models.bicycle_pitch.PitchSolver`)."""
         q[PITCH] = self._pitch.pitch(q[3], q[5], q[PITCH])
         return q
 
-    def velocities(self, q, speeds) -> np.ndarray:
-        """q' from the independent speeds: C_d q'_d = −C_i s."""
-        c = np.array(self._constraint_matrix(q))
-        q_dot = np.zeros(8)
-        q_dot[list(INDEPENDENT)] = speeds
-        q_dot[list(DEPENDENT)] = np.linalg.solve(c[:, DEPENDENT], -c[:, INDEPENDENT] @ speeds)
-        return q_dot, c
-
-    def rates(self, x, u):
-        q = self.coordinates(x)
-        q_dot, c = self.velocities(q, np.asarray(x[8:11], dtype=float))
-        mass, force, drift = self._dynamics(q, q_dot.tolist())
-        k = c.shape[0]
-        system = np.zeros((8 + k, 8 + k))
-        system[:8, :8] = mass
-        system[:8, 8:] = -c.T
-        system[8:, :8] = c
-        inputs = np.array(self._input_matrix(q)).T  # Q u = Σ u_i ∂w_i/∂q'
-        right = np.concatenate([inputs @ np.asarray(u, dtype=float) - force,
-                                -np.asarray(drift)])
-        q_ddot = np.linalg.solve(system, right)[:8]
-        return (*q_dot.tolist(), *q_ddot[list(INDEPENDENT)].tolist())
-
-    def constrain(self, mode, t, x, command):
-        """The pitch put back on the root of the holonomic constraint."""
-        state = [float(v) for v in x]
-        state[PITCH] = self._pitch.pitch(state[3], state[5], state[PITCH])
-        return state
-
     def fault(self, x):
         return fall(x[3])
-
-    def energy(self, x):
-        q = self.coordinates(x)
-        q_dot, _ = self.velocities(q, np.asarray(x[8:11], dtype=float))
-        return self._energy(q, q_dot.tolist())
 
     def linearisation(self, x, u, step: float = 1e-6):
         """(∂f/∂x, ∂f/∂u) of ``rates`` at (x, u) by central differences (the delay margin

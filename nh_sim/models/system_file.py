@@ -25,6 +25,12 @@ A file with attitudes or the time t (Hamel's equations,
 only (RK4 or Dormand–Prince, the quaternions normalised after each step), its energy
 E = vᵀp − L checked by the same bound with the power of the affine and time-dependent
 constraints (F_c·v₀ − ∂L/∂t) added to the inputs'.
+
+A file with bodies (:mod:`nh_sim.mechanics.yaml_bodies`) is a :class:`BodiesFileModel`:
+the equations of :class:`~nh_sim.models.multibody.BodiesModel` (Dormand–Prince, the
+dependent coordinates kept on the holonomic constraints by Newton), every parameter set
+checked for bodies that are bodies (masses positive, inertias positive definite within
+the triangle inequality) and wheels that reach the ground.
 """
 
 from __future__ import annotations
@@ -35,10 +41,13 @@ from typing import ClassVar
 import numpy as np
 
 from nh_sim.mechanics.attitude import AttitudeDeclaration
+from nh_sim.mechanics.bodies import BodiesDeclaration
+from nh_sim.mechanics.yaml_bodies import inertia_problem
 from nh_sim.mechanics.yaml_system import SystemFile, compiled, load
 from nh_sim.models.attitude import AttitudeModel
 from nh_sim.models.base import Outputs, planar_outputs
 from nh_sim.models.declared import GENERATED, DeclaredModel, declared_parameters
+from nh_sim.models.multibody import BodiesModel, on_constraints
 from nh_sim.models.prescribed import PrescribedMode
 
 CHART_CONDITION_LIMIT = 1e8
@@ -288,6 +297,56 @@ class HamelFileModel(AttitudeModel):
                        joint_velocities=tuple(map(float, joints[k:])))
 
 
+class BodiesFileModel(BodiesModel):
+    """A system file with bodies (module docstring): the odometry pose and the joints
+    the file names, from the coordinates and their rates."""
+
+    system: ClassVar[SystemFile]
+
+    @classmethod
+    def consistency_problem(cls, values):
+        """A body that is not one (:func:`~nh_sim.mechanics.yaml_bodies.inertia_problem`)
+        or dependent coordinates that cannot be found from the coordinates at 0."""
+        bound = {p.name: float(values[p.name]) for p in cls.declaration.parameters}
+        try:
+            bodies = cls.generated.body_inertias(**bound)()
+            for body, (mass, xx, yy, zz, xy, yz, zx) in zip(cls.declaration.bodies, bodies):
+                reason = inertia_problem(body.name, mass, [[xx, xy, zx], [xy, yy, yz],
+                                                          [zx, yz, zz]])
+                if reason is not None:
+                    return f'{cls.system.path}: {reason}'
+            if hasattr(cls.generated, 'holonomic'):
+                on_constraints(cls.generated.holonomic(**bound), cls.declaration,
+                               [0.0] * len(cls.declaration.coordinates))
+        except (ArithmeticError, ValueError) as error:
+            return f'{cls.system.path}: at these parameters, {error}'
+        return None
+
+    def fault(self, x):
+        """A state where the equations do not hold (no root of the holonomic
+        constraints, a singular chart) or that is not finite."""
+        try:
+            q = self.coordinates(x)
+            self.velocities(q, np.asarray(x[self._n:], dtype=float))
+        except (ArithmeticError, ValueError, np.linalg.LinAlgError) as error:
+            return str(error)
+        return None
+
+    def outputs(self, x) -> Outputs:
+        n = self._n
+        q = self.coordinates(x)
+        q_dot, _ = self.velocities(q, np.asarray(x[n:], dtype=float))
+        at = {c: (q[i], q_dot[i]) for i, c in enumerate(self.declaration.coordinates)}
+        pose = dict(self.system.pose)
+        (px, vx), (py, vy), (yaw, yaw_rate) = (at[pose[f]] if f in pose else (0.0, 0.0)
+                                               for f in ('x', 'y', 'yaw'))
+        c, s = math.cos(yaw), math.sin(yaw)
+        joints = [at[coordinate] for _, coordinate in self.system.joints]
+        return planar_outputs(px, py, yaw, c * vx + s * vy, -s * vx + c * vy, yaw_rate,
+                              joint_positions=[j[0] for j in joints],
+                              joint_velocities=[j[1] for j in joints])
+
+
 def model_class(path, reserved_parameters=(), cache_directory=None,
                 log=None) -> type[SystemFileModel]:
     """The model class of the system file ``path`` (its generated module cached; a
@@ -295,9 +354,12 @@ def model_class(path, reserved_parameters=(), cache_directory=None,
     system = load(path, reserved_parameters)
     generated = compiled(system, cache_directory, log)
     d = system.declaration
-    bases = (PrescribedMode, SystemFileModel) if d.prescribed else (SystemFileModel,)
+    bases = (PrescribedMode, SystemFileModel) if getattr(d, 'prescribed', ()) \
+        else (SystemFileModel,)
     if isinstance(d, AttitudeDeclaration):
         bases = (HamelFileModel,)
+    if isinstance(d, BodiesDeclaration):
+        bases = (BodiesFileModel,)
     return type(f'Declared_{d.name}', bases, dict(
         __doc__=d.title, name=f'declared:{d.name}', system=system, declaration=d,
         generated=generated, parameters=declared_parameters(d), state_names=d.state_names,
