@@ -91,8 +91,11 @@ def derived(declaration: Declaration) -> Shown:
     import sympy as sp
 
     from nh_sim.mechanics.attitude import AttitudeDeclaration
+    from nh_sim.mechanics.bodies import BodiesDeclaration
     if isinstance(declaration, AttitudeDeclaration):
         return attitude_derived(declaration)
+    if isinstance(declaration, BodiesDeclaration):
+        return bodies_derived(declaration)
 
     from nh_sim.mechanics.derive import derive
     e = derive(declaration)
@@ -167,10 +170,47 @@ def attitude_derived(declaration) -> Shown:
     return Shown(declaration.title, tuple(groups))
 
 
+def bodies_derived(declaration) -> Shown:
+    """:func:`derived` of a :class:`~nh_sim.mechanics.bodies.BodiesDeclaration`: each
+    body's mass centre r_G (ground components), the holonomic constraints f(q) = 0, the
+    wheels' no-slip rows C(q) q' = 0 and the potential energy V of
+    :mod:`nh_sim.mechanics.derive_bodies`; an expression longer than a few lines is named
+    (long), not written out (the equations are M q'' + h = Q u + Cᵀ λ, generated)."""
+    import sympy as sp
+
+    from nh_sim.mechanics.derive_bodies import kinematics
+
+    k = kinematics(declaration)
+    names = {v: r'\dot{%s}' % sp.latex(c) for c, v in zip(k.q, k.q_dot)}
+
+    w = sp.Wild('w')
+
+    def pair(left, right):
+        right = (sp.Integer(0) + right).replace(sp.sin(w)**2 + sp.cos(w)**2, 1)  # unit axes
+        long = len(sp.sstr(right)) > 4 * SOLVED_LENGTH
+        right = sp.Symbol('(long)') if long else right
+        return (sp.latex(left, symbol_names=names), sp.latex(right, symbol_names=names),
+                sp.sstr(left), sp.sstr(right))
+
+    groups = [('mass centres r_G (ground components)', tuple(
+        pair(sp.Symbol(f'r_{b.name}_{axis}'), k.positions[b.mass_centre][i])
+        for b in declaration.bodies for i, axis in enumerate('xyz')))]
+    if k.holonomic:
+        groups.append(('holonomic constraints f(q) = 0 (the dependent coordinate named)',
+                       tuple(pair(sp.Symbol(f'f_{name}'), f) for name, f in k.holonomic)))
+    if k.slip.shape[0]:
+        rows = k.slip * sp.Matrix(k.q_dot)
+        groups.append(("rolling without slip: C(q) q' = 0, the contact's velocity along the "
+                       'ground', tuple(pair(sp.Symbol(f'C_{i + 1}'), row)
+                                       for i, row in enumerate(rows))))
+    groups.append(('potential energy', (pair(sp.Symbol('V'), k.potential),)))
+    return Shown(declaration.title, tuple(groups))
+
+
 def _key(declaration: Declaration) -> str:
     here = Path(__file__).resolve().parent
     digest = hashlib.sha256(repr(declaration).encode())
-    for name in ('derive.py', 'derive_attitude.py', 'show.py'):
+    for name in ('derive.py', 'derive_attitude.py', 'derive_bodies.py', 'show.py'):
         digest.update((here / name).read_bytes())
     return digest.hexdigest()[:24]
 

@@ -269,6 +269,9 @@ def load(path, reserved_parameters=()) -> SystemFile:
         sections[key] = (key_node, value)
         reader.lines[key, None] = key_node.start_mark.line + 1
     bodies = 'bodies' in sections
+    for key in yaml_bodies.KEYS:
+        if key in sections and not bodies:
+            reader.fail(sections[key][0], f'the section {key} needs the section bodies')
     for key in REQUIRED if not bodies else ('coordinates', 'speeds'):
         if key not in sections:
             raise SystemFileError.at(path, 1, f'the system file needs {key!r}')
@@ -330,9 +333,6 @@ def load(path, reserved_parameters=()) -> SystemFile:
     if bodies:  # rigid bodies (nh_sim.mechanics.derive_bodies)
         declaration = yaml_bodies.declaration(
             reader, sections, name, title, coordinates, parameters, speeds, inputs, definitions)
-    elif any(key in sections for key in yaml_bodies.KEYS):
-        key = next(key for key in yaml_bodies.KEYS if key in sections)
-        reader.fail(sections[key][0], f'the section {key} needs the section bodies')
     elif attitudes or timed:  # Hamel's equations (nh_sim.mechanics.derive_attitude)
         for key in ('kinematic', 'prescribed'):
             if key in sections:
