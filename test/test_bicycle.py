@@ -259,41 +259,5 @@ def test_the_bicycle_has_the_lqr_law_only():
     assert make_law(model, values | {'law': 'off'}) is None
 
 
-@pytest.fixture(scope='module')
-def balanced():
-    """Two bicycles at 0.1 rad of roll, 2 and 8 m/s, each in lock-step with a stabiliser
-    from config/stabiliser_bicycle.yaml (started first, so that it answers the first
-    stamp)."""
-    processes = []
-    for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
-        processes.append(NodeProcess('stabiliser', '--params-file',
-                                     str(REPO / 'config/stabiliser_bicycle.yaml'),
-                                     '-r', f'__ns:={ns}'))
-    yield processes
-    codes = [p.stop() for p in processes]
-    assert all(code == 0 for code in codes), [p.output()[-2000:] for p in processes]
-
-
-def test_the_stabiliser_holds_the_bicycle_in_lock_step_over_topics(balanced, probe):
-    """In lock-step over topics (each measurement answered before the next step): the
-    roll from 0.1 rad is below 1e-3 rad after 6 s at 2 and at 8 m/s."""
-    runs = {}
-    for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
-        probe.wait_for(lambda: probe.node.count_subscribers(f'{ns}/joint_states') > 0, 90.0,
-                       f'the stabiliser of {ns}')  # a loaded machine starts nodes slowly
-        runs[ns] = probe.record(JointState, f'{ns}/joint_states')
-        x0 = upright(WhippleBicycle(), speed, roll=0.1).tolist()
-        balanced.append(NodeProcess('bicycle_sim', '--params-file',
-                                    str(REPO / 'config/bicycle_sim.yaml'), '-r', f'__ns:={ns}',
-                                    '-p', 'lockstep:=true', '-p', 'real_time_factor:=2.0',
-                                    '-p', f'initial_state:={x0}'))
-    for ns, joints in runs.items():
-        probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= 8.0, 120.0,
-                       f'8 s of {ns}', progress=lambda: len(joints))
-        roll = np.array([j.position[3] for j in joints])
-        times = np.array([stamp_seconds(j) for j in joints])
-        steer_torque = max(abs(j.effort[0]) for j in joints)
-        late = np.max(np.abs(roll[times > 6.0]))
-        print(f'{ns}: |roll| after 6 s below {late:.1e} rad, largest steer torque '
-              f'{steer_torque:.2f} N m')
-        assert late < 1e-3 and steer_torque > 0.1
+# over topics in lock-step (balance from 0.1 rad at 2, 5 and 8 m/s, then a commanded
+# heading): test/test_bicycle_heading.py

@@ -53,6 +53,14 @@ def fall(roll: float) -> str | None:
     return None
 
 
+def yaw_of(orientation) -> float:
+    """The rear frame's yaw ψ (the paper's axes) of the odometry's orientation (w, x, y, z):
+    that quaternion is about_z(−ψ) about_x(φ) about_y(−θ) (:meth:`WhippleBicycle.outputs`),
+    so in its rotation matrix R₀₁ = −sin(−ψ) cos φ and R₁₁ = cos(−ψ) cos φ."""
+    w, x, y, z = orientation
+    return -math.atan2(-2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z))
+
+
 class WhippleBicycle(BodiesModel):
     """The Whipple bicycle; defaults: the benchmark bicycle (Table 1 of the paper)."""
 

@@ -9,7 +9,9 @@ no heading) and answers ``effort_cmd = [u_psi, u_chi]``; ``system: bicycle`` rea
 roll, steer and rear wheel from ``joint_states`` (joints ``steer``, ``rear_wheel``,
 ``front_wheel``, ``roll``, ``pitch``) and answers ``effort_cmd = [0, T_delta, 0]``, the
 steer torque of an LQR law scheduled on the measured speed
-(:mod:`nh_sim.control.bicycle`; law ``lqr`` only). The other laws are in
+(:mod:`nh_sim.control.bicycle`; law ``lqr`` only); it follows the heading last sent on
+``heading_cmd`` (std_msgs/Float64: the odom frame's yaw in rad, REP-103, counter-clockwise
+from its x axis), the yaw measured from the newest ``odom``. The other laws are in
 :mod:`nh_sim.control.energy_shaping`; the plant parameters are declared with
 the same names and defaults as the simulator's.
 
@@ -45,14 +47,14 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64MultiArray
+from std_msgs.msg import Float64, Float64MultiArray
 
 from nh_sim.control import energy_shaping as shaping
 from nh_sim.control.bicycle import BicycleBalance
 from nh_sim.control.closed_loop import held_feedback
 from nh_sim.control.delay_margin import law_delay_margin
 from nh_sim.models import CartPendulum, SatelliteRotor, UnicycleRotor
-from nh_sim.models.bicycle import WhippleBicycle
+from nh_sim.models.bicycle import WhippleBicycle, yaw_of
 from nh_sim.nodes import msgs
 from nh_sim.nodes.msgs import joint_values, stamp_ns
 from nh_sim.nodes.guarded import GuardedNode
@@ -227,6 +229,8 @@ class StabiliserNode(GuardedNode):
         self._cannot_hold = False  # whether the answers are later than the margin
         system = declare(self, SPECS[:1])['system']
         self._model_class = SYSTEMS[system]
+        self._heading = None  # the bicycle's commanded heading (the paper's ψ), if any
+        self._yaw = None  # the bicycle's newest measured yaw ψ (from odom)
         self._topics = ('odom', 'joint_states') if system == 'satellite' else ('joint_states',)
         self._specs = SPECS + plant_specs(self._model_class) + physical_specs(self._model_class)
         values = declare(self, self._specs[1:]) | {'system': system}
@@ -260,6 +264,9 @@ class StabiliserNode(GuardedNode):
         if system == 'satellite':
             self.create_subscription(Odometry, 'odom',
                                      lambda msg: self._on_measurement('odom', msg), NEWEST)
+        if system == 'bicycle':
+            self.create_subscription(Odometry, 'odom', self._on_bicycle_odom, NEWEST)
+            self.create_subscription(Float64, 'heading_cmd', self._on_heading, QOS)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics', QOS)
         self.create_steady_timer(DIAGNOSTICS_PERIOD, self._publish_diagnostics)
         self.get_logger().info(f'{system}: law {self._values["law"]}, answering every new '
@@ -278,6 +285,8 @@ class StabiliserNode(GuardedNode):
             law = make_law(model, values)
         except shaping.GainError as error:
             return error.name, str(error)
+        if isinstance(law, BicycleBalance):
+            law = law.steering_to(self._heading)
         self._values, self._model, self._law = values, model, law
         self._revision += 1
         self._period_ns = round(1e9 / values['control_rate'])
@@ -402,8 +411,10 @@ class StabiliserNode(GuardedNode):
                 return None, reason
             (steer, steer_dot), (rear, rear_dot), (front, _), (roll, roll_dot), (pitch, _) = \
                 values
-            # the position and yaw are not measured here: the law does not use them
-            state = np.array([0, 0, 0, roll, pitch, steer, rear, front, roll_dot, steer_dot,
+            # the position is not measured here: the law does not use it; the yaw is the
+            # newest odom's (until one comes, the heading's: no turn)
+            yaw = self._yaw if self._yaw is not None else (self._heading or 0.0)
+            state = np.array([0, 0, yaw, roll, pitch, steer, rear, front, roll_dot, steer_dot,
                               rear_dot], dtype=float)
         else:
             partner = 'odom' if topic == 'joint_states' else 'joint_states'
@@ -437,6 +448,24 @@ class StabiliserNode(GuardedNode):
         effort, reason, self._hold = held_feedback(self._law, self._hold, stamp, state,
                                                    self._period_ns, self._values['max_effort'])
         return effort, reason
+
+    def _on_bicycle_odom(self, msg: Odometry) -> None:
+        q = msg.pose.pose.orientation
+        yaw = yaw_of((q.w, q.x, q.y, q.z))
+        if math.isfinite(yaw):
+            self._yaw = yaw
+
+    def _on_heading(self, msg: Float64) -> None:
+        """A commanded heading (REP-103 yaw of the odom frame), followed from the next
+        measurement on; one that is not a finite number is refused with a warning."""
+        if not math.isfinite(msg.data):
+            self.warn_once('heading_cmd', f'heading_cmd {msg.data} ignored: not a finite '
+                           'number of radians')
+            return
+        self._heading = -math.remainder(msg.data, 2 * math.pi)  # the paper's yaw: clockwise
+        if self._law is not None:
+            self._law = self._law.steering_to(self._heading)
+            self._hold = None
 
     def _on_unicycle_odom(self, msg: Odometry) -> None:
         self._unicycle_odom = (stamp_ns(msg), msg)
@@ -580,6 +609,8 @@ class StabiliserNode(GuardedNode):
             'answered_with_plans': str(self._plans.count),
             'plan_horizon': f'{self._values["plan_horizon"]:g}',
             'control_rate': f'{self._values["control_rate"]:g}',
+            **({'heading_cmd': 'none' if self._heading is None else f'{-self._heading:.9g}'}
+               if self._model_class is WhippleBicycle else {}),
             'delay_margin': 'none' if margin is None else f'{margin:.6g}',
             'gains_in_force': self._gains_in_force(),
             'callback_exceptions': str(self.callback_exception_count),
