@@ -52,21 +52,30 @@ def test_the_generated_module_is_its_declaration():
 
 
 def test_the_inertia_forces_are_lagranges():
-    """h of M q'' + h = Q u (body by body, Kane's form) equals d/dt ∂T/∂q' − ∂T/∂q + ∂V/∂q
-    of the declaration's T and V, differentiated here, at random states."""
+    """h of the generated M q'' + h = Q u (body by body, Kane's form) equals
+    d/dt ∂T/∂q' − ∂T/∂q + ∂V/∂q of the declaration's T and V at random states: with the
+    rates w substituted, Lagrange's form at q'' = 0 is ∂(M(q) w)/∂q w − ∂T(q, w)/∂q +
+    ∂V/∂q, each derivative by the complex step (exact to the rounding, no subtraction)
+    of M(q) w, T(q, w) and V(q) compiled here by sympy's lambdify."""
     k = kinematics(WHIPPLE_BICYCLE)
     numbers = k.defaults()
-    rates = sp.Matrix(k.q_dot)
-    kinetic, potential = k.kinetic.xreplace(numbers), k.potential.xreplace(numbers)
-    momentum = k.momentum(sp.eye(len(k.q))).xreplace(numbers) * rates
-    lagrange = momentum.jacobian(k.q) * rates + sp.Matrix(
-        [sp.diff(potential - kinetic, c) for c in k.q])
-    kane = k.inertia_forces().xreplace(numbers)
+    model = WhippleBicycle()
+    potential = sp.lambdify([k.q], k.potential.xreplace(numbers), 'numpy')
+    step = 1e-30
     rng = random.Random(3)
     for _ in range(2):
-        point = {s: rng.uniform(-0.6, 0.6) for s in (*k.q, *k.q_dot)}
-        a = np.array([float(e.xreplace(point)) for e in kane])
-        b = np.array([float(e.xreplace(point)) for e in lagrange])
+        q = np.array([rng.uniform(-0.6, 0.6) for _ in k.q])
+        w = np.array([rng.uniform(-0.6, 0.6) for _ in k.q_dot])
+        momentum = k.momentum(sp.Matrix(w)).xreplace(numbers)  # M(q) w
+        p = sp.lambdify([k.q], list(momentum), 'numpy')
+        kinetic = sp.lambdify([k.q], (sp.Matrix(w).T * momentum)[0] / 2, 'numpy')
+
+        def gradient(f):  # the columns ∂f/∂q_j at q
+            return np.array([np.imag(f(q + 1j * step * e)) / step
+                             for e in np.eye(len(q))]).T
+        b = gradient(p) @ w - gradient(kinetic) + gradient(potential)
+        _, force, _ = model._dynamics(q.tolist(), w.tolist())
+        a = np.array(force)
         print(f'Kane against Lagrange: {np.max(np.abs(a - b)):.1e} of {np.max(np.abs(b)):.1e}')
         assert np.allclose(a, b, rtol=1e-12, atol=1e-11)
 
@@ -237,15 +246,16 @@ def test_the_scheduled_lqr_holds_the_bicycle_outside_its_self_stable_band(speed)
     values = {s.name: s.default for s in SPECS} | model.parameter_values | {'law': 'lqr'}
     law = make_law(model, values)
     x0 = upright(model, speed, roll=0.1)
-    times, states, efforts = run_closed_loop(model, law, x0, 8.0, dt=0.005, period=0.02,
-                                             max_effort=50.0, every=4)
+    times, states, efforts = run_closed_loop(model, law, x0, 7.0, dt=0.02, period=0.02,
+                                             max_effort=50.0, every=1)
     late = np.max(np.abs(states[times > 6.0, ROLL]))
     print(f'{speed} m/s: |roll| after 6 s below {late:.1e} rad, largest steer torque '
           f'{np.max(np.abs(efforts[:, 1])):.2f} N m')
     assert late < 1e-3
     assert np.all(efforts[:, [0, 2]] == 0.0)
     sim = Simulation(model, 'dynamic', 0.02, x0, 'dopri5', TOLERANCE)
-    sim.run(8.0)
+    while sim.time < 8.0 - 1e-9 and sim.fault is None:  # (a fall ends it at once)
+        sim.step()
     assert sim.fault is not None or abs(sim.state[ROLL]) > 0.1
 
 

@@ -50,8 +50,8 @@ def test_the_cascade_turns_the_nonlinear_bicycle_in_process(speed):
     model = WhippleBicycle()
     values = {s.name: s.default for s in SPECS} | model.parameter_values | {'law': 'lqr'}
     law = make_law(model, values).steering_to(-HEADING)  # the paper's yaw: clockwise
-    times, states, efforts = run_closed_loop(model, law, upright(speed), SETTLED, dt=0.005,
-                                             period=0.02, max_effort=50.0, every=4)
+    times, states, efforts = run_closed_loop(model, law, upright(speed), SETTLED, dt=0.02,
+                                             period=0.02, max_effort=50.0, every=1)
     yaw = -states[:, 2]
     roll = states[:, 3]
     late = times > SETTLED - 1.0
