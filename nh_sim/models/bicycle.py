@@ -31,10 +31,11 @@ import math
 
 import numpy as np
 
+from nh_sim.compiled import compilable, compiled
 from nh_sim.mechanics.systems import WHIPPLE_BICYCLE
 from nh_sim.models.base import Outputs
 from nh_sim.models.bicycle_linear import problem
-from nh_sim.models.bicycle_pitch import PitchSolver
+from nh_sim.models.bicycle_pitch import PitchSolver, newton
 from nh_sim.models.declared import declared_parameters
 from nh_sim.models.generated import whipple_bicycle as _generated
 from nh_sim.models.multibody import BodiesModel
@@ -93,6 +94,19 @@ class WhippleBicycle(BodiesModel):
         one-coordinate Newton of :class:`~nh_sim.models.bicycle_pitch.PitchSolver`)."""
         q[PITCH] = self._pitch.pitch(q[3], q[5], q[PITCH])
         return q
+
+    def compiled_coordinates(self):
+        """The coordinates with the pitch by :func:`~nh_sim.models.bicycle_pitch.newton`
+        on the generated constraint, both compiled (NaN where no pitch is found)."""
+        pitch = compiled(compilable(newton(compiled(compilable(self._pitch._constraint)))))
+
+        def coordinates(x):
+            q = np.empty(8)
+            for i in range(8):
+                q[i] = x[i]
+            q[PITCH] = pitch(x[3], x[5], x[PITCH])
+            return q
+        return compiled(compilable(coordinates))
 
     def fault(self, x):
         return fall(x[3])

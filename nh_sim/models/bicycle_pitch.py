@@ -7,9 +7,13 @@ Jacobian generated from the declaration
 (:data:`nh_sim.mechanics.systems.WHIPPLE_BICYCLE`, the closure ``holonomic`` of
 ``nh_sim/models/generated/whipple_bicycle_linear.py``), to the rounding of f, so that the
 nonlinear model keeps the constraint exactly rather than only its derivative.
+:func:`newton` is written for Python and numba alike (the compiled rates of
+:meth:`nh_sim.models.bicycle.WhippleBicycle.compiled_coordinates`).
 """
 
 from __future__ import annotations
+
+import math
 
 from nh_sim.models.bicycle_linear import DEFAULTS, problem
 from nh_sim.models.generated import whipple_bicycle_linear as _generated
@@ -27,6 +31,7 @@ class PitchSolver:
         if reason is not None:
             raise ValueError(reason)
         self._constraint = _generated.holonomic(**parameters)
+        self._newton = newton(self._constraint)
 
     def residual(self, roll: float, steer: float, pitch: float) -> tuple[float, float]:
         """(f, ∂f/∂θ): the front contact's height (m, z down) and its pitch derivative."""
@@ -35,14 +40,26 @@ class PitchSolver:
 
     def pitch(self, roll: float, steer: float, guess: float = 0.0) -> float:
         """θ with f(φ, θ, δ) = 0, from ``guess`` (the last step's pitch at run time)."""
-        pitch = guess
+        pitch = self._newton(roll, steer, guess)
+        if math.isnan(pitch):
+            raise ValueError(f'the front wheel cannot touch the ground at roll {roll} rad, '
+                             f'steer {steer} rad: no pitch found from {guess} rad')
+        return pitch
+
+
+def newton(constraint):
+    """pitch(roll, steer, guess): Newton's iteration θ ← θ − f/(∂f/∂θ) on the generated
+    ``constraint`` from ``guess`` to a step of at most STEP_TOLERANCE; NaN if it does not
+    get there in ITERATIONS (or meets a flat or non-finite residual)."""
+    def pitch(roll, steer, guess):
+        value = guess
         for _ in range(ITERATIONS):
-            height, slope = self.residual(roll, steer, pitch)
-            if slope == 0.0 or not abs(height) < float('inf'):
+            (height,), ((slope,),) = constraint((0.0, 0.0, 0.0, roll, value, steer, 0.0, 0.0))
+            if slope == 0.0 or not abs(height) < math.inf:
                 break
             step = height / slope
-            pitch -= step
+            value -= step
             if abs(step) <= STEP_TOLERANCE:
-                return pitch
-        raise ValueError(f'the front wheel cannot touch the ground at roll {roll} rad, '
-                         f'steer {steer} rad: no pitch found from {guess} rad')
+                return value
+        return math.nan
+    return pitch

@@ -13,6 +13,11 @@ integrated: every evaluation first puts them on the root of the holonomic constr
 f(q) = 0 by Newton's iteration on the generated residuals and Jacobian (``holonomic``),
 so they are kept exactly, not only their rates. The energy T + V is conserved without
 inputs.
+
+The evaluation (:func:`rates_function`) is written once for Python and numba alike
+(arrays, the generated closures unpacking them): :meth:`BodiesModel.compiled_rates` is
+the same source compiled (:mod:`nh_sim.compiled`; the bicycle's, bitwise the
+interpreted one's, test/test_bicycle_compiled.py).
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from nh_sim.compiled import compilable, compiled
 from nh_sim.mechanics.bodies import BodiesDeclaration
 from nh_sim.models.base import Model
 
@@ -49,6 +55,23 @@ class BodiesModel(Model):
         object.__setattr__(self, '_n', n)
         object.__setattr__(self, '_independent', independent)
         object.__setattr__(self, '_dependent', [i for i in range(n) if i not in independent])
+        object.__setattr__(self, '_rates', rates_function(
+            self._constraint_matrix, self._dynamics, self._input_matrix,
+            lambda x: np.array(self.coordinates(x)), n, independent))
+
+    def compiled_rates(self):
+        """rates(x, u) -> array: :func:`rates_function` of the closures compiled by numba
+        (:func:`nh_sim.compiled.compiled`; interpreted where compiling is off), with
+        :meth:`compiled_coordinates`."""
+        machine = [compiled(compilable(getattr(self, f'_{name}'))) for name in
+                   ('constraint_matrix', 'dynamics', 'input_matrix')]
+        return compiled(compilable(rates_function(*machine, self.compiled_coordinates(),
+                                                  self._n, self._independent)))
+
+    def compiled_coordinates(self):
+        """coordinates(x) -> array on the constraints, compilable; this default (the
+        n-dimensional Newton with its messages) runs interpreted."""
+        return lambda x: np.array(self.coordinates(x))
 
     def put_on_constraints(self, q: list[float]) -> list[float]:
         """q with the dependent coordinates on the root of f(q) = 0 nearest theirs
@@ -79,20 +102,7 @@ class BodiesModel(Model):
         return q_dot, c
 
     def rates(self, x, u):
-        n = self._n
-        q = self.coordinates(x)
-        q_dot, c = self.velocities(q, np.asarray(x[n:], dtype=float))
-        mass, force, drift = self._dynamics(q, q_dot.tolist())
-        k = c.shape[0]
-        system = np.zeros((n + k, n + k))
-        system[:n, :n] = mass
-        system[:n, n:] = -c.T
-        system[n:, :n] = c
-        inputs = np.array(self._input_matrix(q)).reshape(len(self.input_names), n).T
-        right = np.concatenate([inputs @ np.asarray(u, dtype=float) - force,
-                                -np.asarray(drift)])
-        q_ddot = np.linalg.solve(system, right)[:n]
-        return (*q_dot.tolist(), *q_ddot[self._independent].tolist())
+        return tuple(self._rates(x, u).tolist())
 
     def constrain(self, mode, t, x, command):
         """The dependent coordinates put back on the holonomic constraints' root."""
@@ -129,3 +139,36 @@ def on_constraints(holonomic, declaration: BodiesDeclaration, q: list[float]) ->
     raise ValueError(f'the holonomic constraints have no root near {near}: the dependent '
                      f'coordinates {list(declaration.dependent)} cannot be found (a wheel '
                      'off the ground)')
+
+
+def rates_function(constraint_matrix, dynamics, input_matrix, coordinates, n: int,
+                   independent):
+    """rates(x, u) -> the array (q', s') at the state x = (q, s) and the inputs u: q on
+    the constraints by ``coordinates(x)``, q' from C_d q'_d = −C_i s, and (q'', λ) from
+    [M −Cᵀ; C 0] (q'', λ) = (Q u − h, −Ċ q'). Written for numba and Python alike."""
+    independent = np.array(independent, dtype=np.int64)
+    dependent = np.array([i for i in range(n) if i not in independent], dtype=np.int64)
+    count = len(independent)
+
+    def rates(x, u):
+        q = coordinates(x)
+        c = np.array(constraint_matrix(q))
+        speeds = np.empty(count)
+        for j in range(count):
+            speeds[j] = x[n + j]
+        q_dot = np.zeros(n)
+        q_dot[independent] = speeds
+        q_dot[dependent] = np.linalg.solve(c[:, dependent], -(c[:, independent] @ speeds))
+        mass, force, drift = dynamics(q, q_dot)
+        k = c.shape[0]
+        system = np.zeros((n + k, n + k))
+        system[:n, :n] = np.array(mass)
+        system[:n, n:] = -c.T
+        system[n:, :n] = c
+        inputs = np.array(input_matrix(q), dtype=np.float64).T.copy()  # Q u = Σ u_i ∂w_i/∂q'
+        right = np.concatenate((inputs @ np.asarray(u, dtype=np.float64) - np.array(force),
+                                -np.array(drift)))
+        q_ddot = np.linalg.solve(system, right)
+        return np.concatenate((q_dot, q_ddot[independent]))
+
+    return rates
