@@ -18,11 +18,16 @@ For each model, 20 s of free motion at dt = 1 ms:
   step (both ``Simulation.step``, with the generated terms);
 - compiled against interpreted (nh_sim.compiled, numba): RK4 at 1 ms, 20 steps (a
   publish period at 50 Hz) an ``advance``, and one ``step`` at a time, each compiled
-  and interpreted (``--compiled``: this table alone).
+  and interpreted (``--compiled``: this table alone);
+- the Whipple bicycle (``--bicycle``: this table alone): one evaluation of its rates
+  (the 13 × 13 solve of nh_sim.models.multibody and the pitch's Newton) interpreted and
+  compiled (``compiled_rates``, numba, from the same source), in µs, numba's compile
+  time, and the real-time factor of 10 s of bicycle_sim's simulation in-process (its
+  Dormand–Prince at the shipped tolerance, 50 Hz publish periods) over each.
 Every time is this process's CPU time, the least of 5 interleaved runs, printed as
 a ratio to one measured in the same run.
 
-    ./dev bench stepping [--compiled] [ModelClass ...]   # all, or only these
+    ./dev bench stepping [--compiled | --bicycle] [ModelClass ...]   # all, or only these
 """
 
 from __future__ import annotations
@@ -189,7 +194,52 @@ def compiled_table(cases) -> None:
               f'{rate[True, 1] / rate[False, 1]:.1f} |', flush=True)
 
 
+def bicycle_table() -> None:
+    """The Whipple bicycle interpreted and compiled (module docstring)."""
+    import os
+    os.environ.setdefault('NH_SIM_COMPILE', '1')
+    from nh_sim.models.bicycle import WhippleBicycle
+    shipped = (1e-10, 1e-10)  # the tolerance of config/bicycle_sim.yaml
+    interpreted, fast = WhippleBicycle(), WhippleBicycle()
+    start = clock()
+    rates = fast.compiled_rates()
+    x0 = fast.default_state()
+    x0[3], x0[5] = 0.05, 0.02
+    u = np.zeros(3)
+    rates(x0, u)  # compiled here (arrays) and at the first step (the state's tuple)
+    rates(tuple(x0.tolist()), u)
+    compiling = clock() - start
+    object.__setattr__(fast, '_rates', rates)
+
+    def per_evaluation(model, count):
+        start = clock()
+        for _ in range(count):
+            model.rates(x0, u)
+        return (clock() - start) / count
+
+    def real_time_factor(model):
+        sim = Simulation.as_node(model, 'dynamic', x0, tolerance=shipped)
+        start = clock()
+        sim.run(10.0)
+        assert sim.fault is None, sim.fault
+        return 10.0 / (clock() - start)
+    evaluation = {model: min(per_evaluation(model, 300 if model is interpreted else 3000)
+                             for _ in range(REPEATS)) for model in (interpreted, fast)}
+    factor = {model: max(real_time_factor(model) for _ in range(3))
+              for model in (interpreted, fast)}
+    print(f'numba compiles the bicycle\'s rates in {compiling:.1f} s of CPU')
+    print('| WhippleBicycle | rates (µs an evaluation) | real-time factor (10 s, dopri5 '
+          'at the shipped tolerance) |')
+    print('|---|---|---|')
+    for name, model in (('interpreted', interpreted), ('compiled rates', fast)):
+        print(f'| {name} | {evaluation[model] * 1e6:.1f} | {factor[model]:.0f} |')
+    print(f'| compiled / interpreted | {evaluation[interpreted] / evaluation[fast]:.1f}× '
+          f'faster | {factor[fast] / factor[interpreted]:.1f}× |', flush=True)
+
+
 def main(argv) -> None:
+    if '--bicycle' in argv:
+        return bicycle_table()
     only_compiled = '--compiled' in argv
     argv = [name for name in argv if name != '--compiled']
     cases = [case for case in CASES if not argv or type(case[0]).__name__ in argv]
