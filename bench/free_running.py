@@ -5,7 +5,9 @@ Cases (the issue's item 4): ``gait`` the shipped gait pair (config/roller_racer_
 config/gait_planner.yaml) from rest to (1.0, 0.3); ``cart`` the shipped cart start
 (config/cart_pendulum_sim.yaml, lock-step off) under config/stabiliser.yaml; ``unicycle``
 the unicycle with rotor from 0.1 rad at half the critical wheel rate under
-config/stabiliser_unicycle.yaml; ``planner`` disk_sim (Heisenberg steering) to a goal.
+config/stabiliser_unicycle.yaml; ``bicycle`` bicycle_sim from 0.1 rad of roll at 2 and
+at 8 m/s under config/stabiliser_bicycle.yaml (with the delay margin it reports);
+``planner`` disk_sim (Heisenberg steering) to a goal.
 For each: the final error or tilt, the controller's lateness from its /diagnostics (mean,
 peak, late answers, keeping_up), and the largest gap between the odometry stamps the probe
 received (a stall of the machine seen from outside), with the load average.
@@ -77,11 +79,11 @@ def gait(probe, ns, rtf):
             proc.stop()
 
 
-def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf):
+def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf, extra=()):
     joints = probe.listen(JointState, f'{ns}/joint_states')
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     settings = ('--params-file', config) if config.endswith('.yaml') else ('-p', config)
-    procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', *settings, *PLANS),
+    procs = [NodeProcess('stabiliser', '-r', f'__ns:={ns}', *settings, *extra, *PLANS),
              NodeProcess(*sim_args, '-r', f'__ns:={ns}', '-p', 'lockstep:=false',
                          '-p', f'real_time_factor:={rtf}', '-p', 'paused:=true')]
     try:  # started paused, run once the stabiliser has the plant: the loop, not the start-up
@@ -96,8 +98,8 @@ def _stabilised(probe, ns, sim_args, config, joint, horizon, rtf):
                                 'a report')
         angle = np.array([j.position[joint] for j in joints])
         return (f'max |angle| {np.max(np.abs(angle)):.3f}, at {horizon} s '
-                f'{angle[-1]:+.4f} rad; {_late(report)}; largest joint_states gap '
-                f'{_gaps(joints):.3f} s')
+                f'{angle[-1]:+.4f} rad; {_late(report)}, delay margin '
+                f'{report["delay_margin"]} s; largest joint_states gap {_gaps(joints):.3f} s')
     finally:
         for proc in procs:
             proc.stop()
@@ -123,6 +125,18 @@ def unicycle(probe, ns, rtf):
         probe, ns, ('unicycle_rotor_sim', '--params-file', 'config/unicycle_rotor_sim.yaml',
                     '-p', 'mode:=dynamic', '-p', f'initial_state:={x0}'),
         'config/stabiliser_unicycle.yaml', 2, 20.0, rtf)
+
+
+def bicycle(probe, ns, rtf):
+    lines = []
+    for speed in (2.0, 8.0):
+        x0 = [0.0] * 11
+        x0[3], x0[10] = 0.1, speed / 0.3
+        lines.append(f'{speed:g} m/s: ' + _stabilised(
+            probe, f'{ns}_{speed:g}', ('bicycle_sim', '--params-file', 'config/bicycle_sim.yaml',
+                                       '-p', f'initial_state:={x0}'),
+            'config/stabiliser_bicycle.yaml', 3, 10.0, rtf, ('-p', f'bicycle_speed:={speed}')))
+    return 'bicycle: ' + '; '.join(lines)
 
 
 def planner(probe, ns, rtf):
@@ -159,7 +173,7 @@ def main() -> None:
     rclpy.init()
     probe = Probe(rclpy.get_default_context())
     cases = {'gait': gait, 'cart': cart, 'cart_no_flags': cart_no_flags, 'unicycle': unicycle,
-             'planner': planner}
+             'bicycle': bicycle, 'planner': planner}
     try:
         for run in range(args.runs):
             for case in args.cases:
