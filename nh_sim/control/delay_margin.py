@@ -52,12 +52,21 @@ def spectral_radius(a_h, b_h, gain, delay: int) -> float:
     """The largest |eigenvalue| of the loop with answers ``delay`` periods late, but for
     eigenvalues at 1: z = 1 is a root of det(z^{d+1} − z^d A_h − B_h K) for every d or for
     none (a neutral direction: a heading rate the law leaves alone), so it is no part of
-    what lateness can lose."""
+    what lateness can lose. The delay line holds the answers u_{k−1} … u_{k−d} = K x_j of
+    the inputs the law drives (not the states: n + m d rather than n (d + 1) entries, the
+    same roots but for zeros; the bicycle's 46 periods of margin cost 0.05 s, not 3 s)."""
     n = a_h.shape[0]
-    loop = np.zeros((n * (delay + 1), n * (delay + 1)))
+    driven = np.flatnonzero(np.any(gain != 0.0, axis=1))
+    b, k = b_h[:, driven], gain[driven, :]
+    m = len(driven)
+    loop = np.zeros((n + m * delay, n + m * delay))
     loop[:n, :n] = a_h
-    loop[:n, n * delay:] += b_h @ gain
-    loop[n:, :-n] = np.eye(n * delay)
+    if delay == 0:
+        loop[:n, :n] += b @ k
+    else:  # x_{k+1} = A_h x_k + B_h u_{k−d};  the line: (K x_k, u_{k−1}, …, u_{k−d+1})
+        loop[:n, n + m * (delay - 1):] = b
+        loop[n:n + m, :n] = k
+        loop[n + m:, n:n + m * (delay - 1)] = np.eye(m * (delay - 1))
     eigenvalues = np.linalg.eigvals(loop)
     return float(np.max(np.abs(eigenvalues[np.abs(eigenvalues - 1.0) > NEUTRAL]),
                         initial=0.0))
