@@ -8,7 +8,6 @@ equations (3.9) at a small amplitude, the motion grows or decays at its eigenval
 linearisation comes from its own derivation, nh_sim.mechanics.derive_bodies.linearise).
 """
 
-import math
 import random
 
 import numpy as np
