@@ -200,6 +200,13 @@ def test_a_hostile_bodies_file_is_refused_on_load_naming_the_reason(tmp_path, ol
     assert not MARKER.exists()
 
 
+def test_yaml_nested_too_deeply_is_refused(tmp_path):
+    path = edited(tmp_path, LEANED, LEANED.replace('[[z, yaw], [x, roll]]',
+                                                   '[' * 5000 + ']' * 5000))
+    with pytest.raises(SystemFileError, match='nested too deeply'):
+        load(path)
+
+
 def test_a_file_without_bodies_is_refused(tmp_path):
     start, end = TEXT.index('bodies:  '), TEXT.index('wheels:  ')
     path = tmp_path / 'bodies.yaml'

@@ -29,6 +29,8 @@ regular).
 
 from __future__ import annotations
 
+import yaml
+
 from nh_sim.mechanics.bodies import AXES, GROUND, ORIGIN, Body, BodiesDeclaration, Frame, \
     Point, Wheel
 
@@ -109,7 +111,7 @@ def declaration(reader, sections, name, title, coordinates, parameters, speeds, 
             if len(pair) != 2:
                 reader.fail(rotation, f'a rotation of {what} is [axis, angle]')
             axis_node, angle_node = pair
-            if hasattr(axis_node, 'value') and isinstance(axis_node.value, list):
+            if isinstance(axis_node, yaml.SequenceNode):
                 axis = _vector(reader, axis_node, f'an axis of {what}', 'frames', entry)
             else:
                 axis = reader.scalar(axis_node, f'an axis of {what}')
@@ -118,8 +120,6 @@ def declaration(reader, sections, name, title, coordinates, parameters, speeds, 
                                 'three components [x, y, z], not ' + repr(axis))
             turns.append((axis, reader.expression(angle_node, f'an angle of {what}', 'frames',
                                                   entry)))
-        if entry in frame_names:
-            reader.fail(node, f'the frame {entry!r} is declared twice')
         frames.append(Frame(entry, parent, tuple(turns)))
         frame_names.append(entry)
     for entry, _, node in _entries(reader, sections, 'points'):
@@ -132,9 +132,8 @@ def declaration(reader, sections, name, title, coordinates, parameters, speeds, 
         points.append(Point(entry, base, _vector(reader, fields['offset'], f'the offset of '
                                                  f'{what}', 'points', entry), frame))
         point_names.append(entry)
-    if 'bodies' not in sections or not reader.mapping(sections['bodies'][1], 'bodies'):
-        reader.fail(sections.get('bodies', sections['coordinates'])[1],
-                    'bodies: at least one body is needed')
+    if not reader.mapping(sections['bodies'][1], 'bodies'):
+        reader.fail(sections['bodies'][1], 'bodies: at least one body is needed')
     for entry, _, node in _entries(reader, sections, 'bodies'):
         what = f'body {entry}'
         fields = _fields(reader, node, what, BODY_KEYS, BODY_KEYS[:4])

@@ -259,6 +259,9 @@ def load(path, reserved_parameters=()) -> SystemFile:
         line = mark.line + 1 if mark is not None else 1
         reason = getattr(error, 'problem', None) or str(error)
         raise SystemFileError.at(path, line, f'not valid YAML: {reason}') from None
+    except RecursionError:  # the composer recurses once per level of nesting
+        raise SystemFileError.at(path, 1, 'the YAML is nested too deeply to be a system '
+                                 'file') from None
     reader = _Reader(path)
     if root is None:
         raise SystemFileError.at(path, 1, 'the file is empty')
