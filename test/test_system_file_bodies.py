@@ -138,6 +138,55 @@ def test_declared_sim_runs_the_file_as_bicycle_sim_in_lock_step(bicycle_file, xd
         assert process.stop() == 0, process.output()[-3000:]
 
 
+DISK_FILE = """name: disk_bodies
+coordinates: [x, y, theta, phi, psi]
+parameters:
+  mass: {symbol: m, default: 1.0, range: [1.0e-6, 1.0e6], unit: kg}
+  radius: {symbol: R, default: 0.3, range: [1.0e-6, 1.0e3], unit: m}
+  inertia_axle: {symbol: I, default: 0.045, range: [1.0e-12, 1.0e9], unit: kg m^2}
+  inertia_diameter: {symbol: J, default: 0.0225, range: [1.0e-12, 1.0e9], unit: kg m^2}
+  gravity: {symbol: g, default: 9.81, range: [0.0, 1.0e3], unit: m/s^2}
+gravity: [0, 0, -g]
+frames:
+  tilted: {parent: ground, rotations: [[z, phi], [x, -theta]]}
+  disk: {parent: tilted, rotations: [[y, psi]]}
+points:
+  contact: {base: origin, offset: [x, y, 0], frame: ground}
+  centre: {base: contact, offset: [0, 0, R], frame: tilted}
+bodies:
+  disk: {frame: disk, mass_centre: centre, mass: m, inertia: [J, I, J, 0, 0, 0],
+         inertia_frame: tilted}
+wheels:
+  - {body: disk, centre: centre, axle: y, radius: R}
+speeds: {theta_dot: theta_dot, phi_dot: phi_dot, psi_dot: psi_dot}
+inputs: {steer: phi_dot, wheel: psi_dot}
+odometry: {x: x, y: y, yaw: phi}
+"""
+
+
+def test_a_falling_disk_of_bodies_is_the_falling_disk_of_the_text(tmp_path):
+    """Another system of rolling rims: the disk of Bloch §1.5 as one body on one wheel
+    (the coordinates keep its contact on the plane: no holonomic constraint) has the
+    rates of falling_disk_sim, derived from the text's Lagrangian and constraints, at 20
+    random states (|θ| < 1.2, the disk above the plane)."""
+    from nh_sim.models import FallingDisk
+    path = tmp_path / 'disk.yaml'
+    path.write_text(DISK_FILE)
+    ours = model_class(path, cache_directory=tmp_path / 'cache')(
+        mass=1.3, radius=0.4, inertia_axle=0.1, inertia_diameter=0.06)
+    theirs = FallingDisk(mass=1.3, radius=0.4, inertia_axle=0.1, inertia_diameter=0.06)
+    assert ours.state_names == theirs.state_names
+    rng = np.random.default_rng(6)
+    worst = 0.0
+    for _ in range(20):
+        x = rng.uniform(-1.2, 1.2, 8)
+        u = rng.uniform(-1.0, 1.0, 2)
+        a, b = np.array(ours.rates(x, u)), np.array(theirs.rates(x, u))
+        worst = max(worst, float(np.max(np.abs(a - b) / (1 + np.abs(b)))))
+    print(f'the disk of bodies against falling_disk_sim: {worst:.1e}')
+    assert worst < 1e-12
+
+
 # --- hostile files ----------------------------------------------------------------------
 
 def edited(tmp_path, old, new, name='bodies.yaml'):
@@ -188,6 +237,10 @@ REAR_INERTIA = 'inertia: [IBxx, IByy, IBzz, 0, 0, IBxz]'
     ('  roll_rate: roll_dot', '  roll_rate: roll_dot + steer_dot', 'the rate of a coordinate'),
     ('  roll_rate: roll_dot', '  roll_rate: pitch_dot', 'the rate of a coordinate'),
     ('frames:  ', 'kinetic: x_dot**2\nframes:  ', 'not available with bodies'),
+    ('speeds:  ', 'holonomic: {pitch: pitch}\nspeeds:  ', 'fixed by two constraints'),
+    ('speeds:  ', 'holonomic: {tilt: roll}\nspeeds:  ', "'tilt' is not a coordinate"),
+    ('speeds:  ', 'holonomic: {steer: "__import__(\'os\')"}\nspeeds:  ',
+     "the name '__import__' (names beginning with _ are reserved)"),
 ])
 def test_a_hostile_bodies_file_is_refused_on_load_naming_the_reason(tmp_path, old, new, words):
     path = edited(tmp_path, old, new)

@@ -76,6 +76,8 @@ class BodiesModel(Model):
     def put_on_constraints(self, q: list[float]) -> list[float]:
         """q with the dependent coordinates on the root of f(q) = 0 nearest theirs
         (:func:`on_constraints`)."""
+        if not self.declaration.dependent:
+            return q
         return on_constraints(self._holonomic, self.declaration, q)
 
     def state_problem(self, x):

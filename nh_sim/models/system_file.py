@@ -315,7 +315,7 @@ class BodiesFileModel(BodiesModel):
                                                           [zx, yz, zz]])
                 if reason is not None:
                     return f'{cls.system.path}: {reason}'
-            if hasattr(cls.generated, 'holonomic'):
+            if cls.declaration.dependent:
                 on_constraints(cls.generated.holonomic(**bound), cls.declaration,
                                [0.0] * len(cls.declaration.coordinates))
         except (ArithmeticError, ValueError) as error:
