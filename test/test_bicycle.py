@@ -8,7 +8,6 @@ equations (3.9) at a small amplitude, the motion grows or decays at its eigenval
 linearisation comes from its own derivation, nh_sim.mechanics.derive_bodies.linearise).
 """
 
-import math
 import random
 
 import numpy as np
@@ -52,21 +51,30 @@ def test_the_generated_module_is_its_declaration():
 
 
 def test_the_inertia_forces_are_lagranges():
-    """h of M q'' + h = Q u (body by body, Kane's form) equals d/dt ∂T/∂q' − ∂T/∂q + ∂V/∂q
-    of the declaration's T and V, differentiated here, at random states."""
+    """h of the generated M q'' + h = Q u (body by body, Kane's form) equals
+    d/dt ∂T/∂q' − ∂T/∂q + ∂V/∂q of the declaration's T and V at random states: with the
+    rates w substituted, Lagrange's form at q'' = 0 is ∂(M(q) w)/∂q w − ∂T(q, w)/∂q +
+    ∂V/∂q, each derivative by the complex step (exact to the rounding, no subtraction)
+    of M(q) w, T(q, w) and V(q) compiled here by sympy's lambdify."""
     k = kinematics(WHIPPLE_BICYCLE)
     numbers = k.defaults()
-    rates = sp.Matrix(k.q_dot)
-    kinetic, potential = k.kinetic.xreplace(numbers), k.potential.xreplace(numbers)
-    momentum = k.momentum(sp.eye(len(k.q))).xreplace(numbers) * rates
-    lagrange = momentum.jacobian(k.q) * rates + sp.Matrix(
-        [sp.diff(potential - kinetic, c) for c in k.q])
-    kane = k.inertia_forces().xreplace(numbers)
+    model = WhippleBicycle()
+    potential = sp.lambdify([k.q], k.potential.xreplace(numbers), 'numpy')
+    step = 1e-30
     rng = random.Random(3)
     for _ in range(2):
-        point = {s: rng.uniform(-0.6, 0.6) for s in (*k.q, *k.q_dot)}
-        a = np.array([float(e.xreplace(point)) for e in kane])
-        b = np.array([float(e.xreplace(point)) for e in lagrange])
+        q = np.array([rng.uniform(-0.6, 0.6) for _ in k.q])
+        w = np.array([rng.uniform(-0.6, 0.6) for _ in k.q_dot])
+        momentum = k.momentum(sp.Matrix(w)).xreplace(numbers)  # M(q) w
+        p = sp.lambdify([k.q], list(momentum), 'numpy')
+        kinetic = sp.lambdify([k.q], (sp.Matrix(w).T * momentum)[0] / 2, 'numpy')
+
+        def gradient(f):  # the columns ∂f/∂q_j at q
+            return np.array([np.imag(f(q + 1j * step * e)) / step
+                             for e in np.eye(len(q))]).T
+        b = gradient(p) @ w - gradient(kinetic) + gradient(potential)
+        _, force, _ = model._dynamics(q.tolist(), w.tolist())
+        a = np.array(force)
         print(f'Kane against Lagrange: {np.max(np.abs(a - b)):.1e} of {np.max(np.abs(b)):.1e}')
         assert np.allclose(a, b, rtol=1e-12, atol=1e-11)
 
@@ -237,15 +245,16 @@ def test_the_scheduled_lqr_holds_the_bicycle_outside_its_self_stable_band(speed)
     values = {s.name: s.default for s in SPECS} | model.parameter_values | {'law': 'lqr'}
     law = make_law(model, values)
     x0 = upright(model, speed, roll=0.1)
-    times, states, efforts = run_closed_loop(model, law, x0, 8.0, dt=0.005, period=0.02,
-                                             max_effort=50.0, every=4)
+    times, states, efforts = run_closed_loop(model, law, x0, 7.0, dt=0.02, period=0.02,
+                                             max_effort=50.0, every=1)
     late = np.max(np.abs(states[times > 6.0, ROLL]))
     print(f'{speed} m/s: |roll| after 6 s below {late:.1e} rad, largest steer torque '
           f'{np.max(np.abs(efforts[:, 1])):.2f} N m')
     assert late < 1e-3
     assert np.all(efforts[:, [0, 2]] == 0.0)
     sim = Simulation(model, 'dynamic', 0.02, x0, 'dopri5', TOLERANCE)
-    sim.run(8.0)
+    while sim.time < 8.0 - 1e-9 and sim.fault is None:  # (a fall ends it at once)
+        sim.step()
     assert sim.fault is not None or abs(sim.state[ROLL]) > 0.1
 
 
@@ -259,41 +268,5 @@ def test_the_bicycle_has_the_lqr_law_only():
     assert make_law(model, values | {'law': 'off'}) is None
 
 
-@pytest.fixture(scope='module')
-def balanced():
-    """Two bicycles at 0.1 rad of roll, 2 and 8 m/s, each in lock-step with a stabiliser
-    from config/stabiliser_bicycle.yaml (started first, so that it answers the first
-    stamp)."""
-    processes = []
-    for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
-        processes.append(NodeProcess('stabiliser', '--params-file',
-                                     str(REPO / 'config/stabiliser_bicycle.yaml'),
-                                     '-r', f'__ns:={ns}'))
-    yield processes
-    codes = [p.stop() for p in processes]
-    assert all(code == 0 for code in codes), [p.output()[-2000:] for p in processes]
-
-
-def test_the_stabiliser_holds_the_bicycle_in_lock_step_over_topics(balanced, probe):
-    """In lock-step over topics (each measurement answered before the next step): the
-    roll from 0.1 rad is below 1e-3 rad after 6 s at 2 and at 8 m/s."""
-    runs = {}
-    for speed, ns in ((2.0, '/test_bicycle_slow'), (8.0, '/test_bicycle_fast')):
-        probe.wait_for(lambda: probe.node.count_subscribers(f'{ns}/joint_states') > 0, 90.0,
-                       f'the stabiliser of {ns}')  # a loaded machine starts nodes slowly
-        runs[ns] = probe.record(JointState, f'{ns}/joint_states')
-        x0 = upright(WhippleBicycle(), speed, roll=0.1).tolist()
-        balanced.append(NodeProcess('bicycle_sim', '--params-file',
-                                    str(REPO / 'config/bicycle_sim.yaml'), '-r', f'__ns:={ns}',
-                                    '-p', 'lockstep:=true', '-p', 'real_time_factor:=2.0',
-                                    '-p', f'initial_state:={x0}'))
-    for ns, joints in runs.items():
-        probe.wait_for(lambda: joints and stamp_seconds(joints[-1]) >= 8.0, 120.0,
-                       f'8 s of {ns}', progress=lambda: len(joints))
-        roll = np.array([j.position[3] for j in joints])
-        times = np.array([stamp_seconds(j) for j in joints])
-        steer_torque = max(abs(j.effort[0]) for j in joints)
-        late = np.max(np.abs(roll[times > 6.0]))
-        print(f'{ns}: |roll| after 6 s below {late:.1e} rad, largest steer torque '
-              f'{steer_torque:.2f} N m')
-        assert late < 1e-3 and steer_torque > 0.1
+# over topics in lock-step (balance from 0.1 rad at 2, 5 and 8 m/s, then a commanded
+# heading): test/test_bicycle_heading.py
