@@ -146,6 +146,20 @@ def dopri5_pair_floats(f, rtol: float, atol: float):
 DOP853_ERROR_ORDER = 7  # h ∝ err^(-1/(7+1)), as scipy's and Hairer's controllers
 
 
+def dop853_tableau() -> tuple[tuple, tuple, tuple, tuple]:
+    """(c, a, e5, e3) of scipy's DOP853 as float tuples, in the form of DOPRI5_C and
+    DOPRI5_A: c ends with the new state's 1.0, row i of a holds stage i+1's weights and
+    its last row the eighth-order weights b (the rate at the new state is the thirteenth
+    stage, FSAL); e5, e3 weigh the thirteen rates for the two error estimates (what the
+    generated fused pair is written from, nh_sim.mechanics.generate)."""
+    from scipy.integrate import DOP853
+    stages = DOP853.n_stages
+    rows = tuple(tuple(float(w) for w in DOP853.A[i, :i]) for i in range(stages))
+    return (tuple(float(v) for v in DOP853.C) + (1.0,),
+            rows + (tuple(float(w) for w in DOP853.B),),
+            tuple(float(w) for w in DOP853.E5), tuple(float(w) for w in DOP853.E3))
+
+
 def dop853_pair_floats(f, rtol: float, atol: float):
     """pair(t, x, u, h, k1) -> (new, k13, err): one DOP853 step of h on float lists from
     k1 = f(t, x, u), the rate k13 = f(t + h, new, u) at the new state and the error norm

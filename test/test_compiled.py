@@ -22,10 +22,10 @@ from shipped import HORIZON, shipped_simulation, shipped_values
 numba = pytest.importorskip('numba')
 
 # the models whose steps are generated fused ones that steps_freely or a compiled pair
-# covers (the others step interpreted either way: attitude models with DOP853, the
-# hand-written rigid body, kinematic and shape modes)
-COMPILED = {'cart_pendulum_sim', 'falling_disk_sim', 'knife_edge_sim', 'satellite_sim',
-            'sleigh_sim', 'toda_sim', 'unicycle_rotor_sim'}
+# covers (the others step interpreted either way: the hand-written rigid body, kinematic
+# and shape modes)
+COMPILED = {'ball_sim', 'cart_pendulum_sim', 'falling_disk_sim', 'knife_edge_sim',
+            'rattleback_sim', 'satellite_sim', 'sleigh_sim', 'toda_sim', 'unicycle_rotor_sim'}
 SINGLE = sorted(set(SIMULATORS) - {'fleet_sim', 'declared_sim'})
 
 

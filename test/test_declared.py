@@ -21,7 +21,7 @@ import pytest
 
 import oracles
 from nh_sim.discrete_mechanics import DiscreteLagrangeDalembert
-from nh_sim.integrators import dopri5_pair_floats, rk4_step_floats
+from nh_sim.integrators import PAIRS, rk4_step_floats
 from nh_sim.mechanics import generate, systems
 from nh_sim.mechanics.declaration import Declaration, Parameter
 from nh_sim.mechanics.derive import derive
@@ -193,24 +193,29 @@ def test_dynamic_rates_energy_and_rk4_step_agree_with_the_hand_written(name):
     report(f'{name} rk4 step', steps)
 
 
-@pytest.mark.parametrize('name', sorted(CASES))
-def test_fused_dopri5_pair_agrees_with_the_generic_pair_on_the_hand_written_rates(name):
+# the declared systems with a fused DOP853 pair (the rattlebacks' default integrator)
+FUSED_DOP853 = ('rattleback', 'rattleback_paraboloid')
+
+
+@pytest.mark.parametrize('name, method', [(name, 'dopri5') for name in sorted(CASES)]
+                         + [(name, 'dop853') for name in FUSED_DOP853])
+def test_fused_pairs_agree_with_the_generic_pairs_on_the_hand_written_rates(name, method):
     """The generated pair (stages inline) against nh_sim.integrators' generic one over the
     hand-written rates: new state, last stage (FSAL) and the error norm."""
     states, last, norms = Worst(SOLVED.get(name)), Worst(SOLVED.get(name)), Worst()
     h = 10 * STEP.get(name, 1e-3)
     for generated, hand, x, u in list(samples(name, seed=5))[:200]:
-        fused = generated.pair('dynamic', 1e-6, 1e-6)
-        generic = dopri5_pair_floats(lambda t, y, v: hand.rates(y, v), 1e-6, 1e-6)
+        fused = generated.pair('dynamic', 1e-6, 1e-6, method)
+        generic = PAIRS[method](lambda t, y, v: hand.rates(y, v), 1e-6, 1e-6)
         k1 = list(generated.rates(x, u))
         (a, ka, ea), (b, kb, eb) = (pair(0.0, x.tolist(), u.tolist(), h, k1)
                                     for pair in (fused, generic))
         states(a, b)
         last(ka, kb)
         norms(ea / max(eb, 1.0), eb / max(eb, 1.0))  # relative where the norm exceeds 1
-    report(f'{name} dopri5 step', states)
-    report(f'{name} dopri5 last stage', last)
-    print(f'{name} dopri5 error norm: worst scaled difference {norms.error:.2e}')
+    report(f'{name} {method} step', states)
+    report(f'{name} {method} last stage', last)
+    print(f'{name} {method} error norm: worst scaled difference {norms.error:.2e}')
     assert norms.error <= 1e-9  # a sum of cancelling terms: rounding differs in the last bits
 
 

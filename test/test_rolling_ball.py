@@ -14,6 +14,7 @@ import pytest
 import sympy as sp
 from scipy.spatial.transform import Rotation
 
+from nh_sim.integrators import PAIRS
 from nh_sim.models.rolling_ball import RollingBall
 from nh_sim.simulation import Simulation
 
@@ -299,3 +300,27 @@ def test_a_new_plate_rate_keeps_the_momentum_about_the_contact_point():
     assert not np.allclose(after[6:9], before[6:9])
     rates = sim.model.rates(after.tolist(), [0.0, 0.0])
     assert np.allclose(rates[:2], centre_velocity(sim.model, after)[:2], rtol=1e-12)
+
+
+@pytest.mark.parametrize('method', ['dopri5', 'dop853'])
+def test_the_fused_pairs_agree_with_the_generic_pairs_over_the_generated_rates(method):
+    """The generated pairs (stages inline) against nh_sim.integrators' generic ones over
+    the ball's generated rates, pushed and on a turning plate: new state, last stage
+    (FSAL) and error norm, within rounding."""
+    rng, largest = np.random.default_rng(4), 0.0
+    for _ in range(20):
+        ball = RollingBall(inertia=tuple(rng.uniform(0.002, 0.006, 3)),
+                           plate_rate=rng.uniform(-2, 2))
+        x, u = random_start(rng, ball, spin=3.0).tolist(), rng.normal(size=2).tolist()
+        k1 = list(ball.rates(x, u))
+        fused = ball.pair('dynamic', 1e-8, 1e-8, method)
+        generic = PAIRS[method](ball.rate_field('dynamic'), 1e-8, 1e-8)
+        (a, ka, ea), (b, kb, eb) = (pair(0.0, x, u, 0.05, k1) for pair in (fused, generic))
+        assert eb > 0.0 and fused is not generic
+        assert np.allclose(a, b, rtol=1e-14, atol=1e-14)
+        assert np.allclose(ka, kb, rtol=1e-13, atol=1e-13)
+        # sums of cancelling terms (weights up to 5.8 on rates of order 1) over scales of
+        # 1e-8: rounding of some 1e-7 in the scaled estimates
+        assert ea == pytest.approx(eb, rel=1e-7, abs=1e-6)
+        largest = max(largest, eb)
+    assert largest > 1.0  # steps rejected among them: norms of the size that decides

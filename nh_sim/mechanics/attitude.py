@@ -85,9 +85,10 @@ class AttitudeDeclaration(Declaration):
     # definitions the generated module evaluates at a state (its closure ``reported``):
     # what a model publishes besides the state (a contact point, a height)
     reported: tuple[str, ...] = ()
-    # generate the fused RK4 step and Dormand–Prince pair (False: the models step by the
-    # generic ones over the generated rates, which is faster where the rates are long)
-    fused: bool = True
+    # the fused steps to generate, by integrator: 'rk4' (rk4_step), 'dopri5' and 'dop853'
+    # (dopri5_pair, dop853_pair); the models step the others by the generic ones over the
+    # generated rates (interpreted, faster where the rates are long)
+    fused: tuple[str, ...] = ('rk4', 'dopri5')
 
     @property
     def velocities(self) -> tuple[str, ...]:

@@ -29,7 +29,7 @@ from nh_sim.mechanics.attitude import AttitudeDeclaration
 from nh_sim.mechanics.derive_attitude import derive as derive_attitude
 from nh_sim.mechanics.declaration import Declaration
 from nh_sim.discrete_mechanics import NEWTON_ITERATIONS, NEWTON_TOLERANCE
-from nh_sim.integrators import DOPRI5_A, DOPRI5_C, DOPRI5_E
+from nh_sim.integrators import DOPRI5_A, DOPRI5_C, DOPRI5_E, dop853_tableau
 from nh_sim.mechanics import prescribed
 from nh_sim.mechanics.derive import Equations, derive, solve_symmetric
 from nh_sim.mechanics.expressions import reserved
@@ -500,14 +500,24 @@ class Module:
         self.closure(name, doc, arguments, flat, returns)
 
 
-def embedded_pair(module: Module, name: str, accelerations) -> None:
+def embedded_pair(module: Module, name: str, accelerations, method: str = 'dopri5') -> None:
     """pair(t, state, inputs, h, rates) -> (new, rates at new, error norm): one step of h of
-    the Dormand–Prince 5(4) pair (nh_sim.integrators.DOPRI5_A, DOPRI5_E) of
-    (q' = B s, s' = accelerations) from the rates at the state (FSAL), its six stages
+    the Dormand–Prince 5(4) pair (nh_sim.integrators.DOPRI5_A, DOPRI5_E) or, ``method=
+    'dop853'``, of the 8(5,3) one (nh_sim.integrators.dop853_tableau) of
+    (q' = B s, s' = accelerations) from the rates at the state (FSAL), its stages
     inline as in :meth:`Module.rk4` (a stage evaluates only the state-dependent
     subexpressions, stage states only for the variables the rates read, what depends on
-    the held input alone once per step), and the RMS error norm of
-    :func:`nh_sim.integrators.error_norm` with the factory's (rtol, atol)."""
+    the held input alone once per step), and the error norm of the factory's (rtol,
+    atol): the RMS one of :func:`nh_sim.integrators.error_norm` (dopri5), DOP853's of
+    :func:`nh_sim.integrators.dop853_pair_floats` (the rates the held input fixes have
+    no error: left out of both sums). The same source runs interpreted and compiled
+    (nh_sim.compiled), the same arithmetic in the same order."""
+    if method == 'dopri5':
+        c, a, errors, title = DOPRI5_C, DOPRI5_A, (DOPRI5_E,), 'Dormand–Prince 5(4)'
+    else:
+        c, a, e5, e3 = dop853_tableau()
+        errors, title = (e5, e3), 'DOP853'
+    last = len(a)  # the stage of the new state (its rate: the next step's first), from 1
     printer = FloatPrinter()
     eq = module.eq
     state, inputs = eq.state, eq.inputs
@@ -517,7 +527,7 @@ def embedded_pair(module: Module, name: str, accelerations) -> None:
     read = set(block.used(state))
     body = [f'def {name}({module._signature(["_rtol", "_atol"])}):',
             f'{INDENT}"""{name}(t, state, inputs, h, rates) -> (new, rates at new, error '
-            f'norm): one Dormand–Prince 5(4) step of h."""']
+            f'norm): one {title} step of h."""']
     body += [INDENT + line for line in module._bind_parameters(block)]
     body += [INDENT + line for line in block.lines(printer, 0)]
     inner = _unpack('_state', state, set(state))
@@ -537,16 +547,16 @@ def embedded_pair(module: Module, name: str, accelerations) -> None:
         terms = [f'{w!r} * {k[i]}' for w, k in zip(weights, stage_rates) if w]
         return ' + '.join(terms)
 
-    for stage in range(2, 8):
-        weights = DOPRI5_A[stage - 1]
+    for stage in range(2, last + 1):
+        weights = a[stage - 1]
         rename = {}
         for i, s in enumerate(state):
             if s in read and block.outputs[i] != 0:
-                target = sp.Symbol(f'_s{stage}_{s}' if stage < 7 else f'_new_{s}')
+                target = sp.Symbol(f'_s{stage}_{s}' if stage < last else f'_new_{s}')
                 if varying[i]:
                     inner.append(f'{target} = {s} + _h * ({combination(weights, i)})')
                 else:
-                    inner.append(f'{target} = {s} + {DOPRI5_C[stage - 1]!r} * _h * _k_{s}')
+                    inner.append(f'{target} = {s} + {c[stage - 1]!r} * _h * _k_{s}')
                 rename[s] = target
         for z, e in block.assignments:
             if block.levels[z] == 2:
@@ -568,20 +578,33 @@ def embedded_pair(module: Module, name: str, accelerations) -> None:
             new.append(f'_new_{s}')
         elif block.outputs[i] == 0:
             new.append(str(s))
-        else:  # not read by the rates: the fifth-order solution written here
+        else:  # not read by the rates: the new solution written here
             name_ = f'_new_{s}'
-            inner.append(f'{name_} = {s} + _h * ({combination(DOPRI5_A[6], i)})' if varying[i]
-                         else f'{name_} = {s} + _h * _k_{s}')
+            inner.append(f'{name_} = {s} + _h * ({combination(a[last - 1], i)})'
+                         if varying[i] else f'{name_} = {s} + _h * _k_{s}')
             new.append(name_)
         rates_new.append(str(stage_rates[-1][i]) if varying[i] else
                          (f'_k_{s}' if block.outputs[i] != 0 else '0.0'))
-    inner.append('_total = 0.0')
-    for i, s in enumerate(state):
-        if varying[i]:
-            inner.append(f'_e_{s} = _h * ({combination(DOPRI5_E, i)})')
-            inner.append(f'_scaled = _e_{s} / (_atol + _rtol * _max(abs({s}), abs({new[i]})))')
-            inner.append('_total += _scaled * _scaled')
-    inner.append(f'return {_tuple(new)}, {_tuple(rates_new)}, sqrt(_total / {len(state)})')
+    if method == 'dopri5':
+        inner.append('_total = 0.0')
+        for i, s in enumerate(state):
+            if varying[i]:
+                inner.append(f'_e_{s} = _h * ({combination(DOPRI5_E, i)})')
+                inner.append(f'_scaled = _e_{s} / (_atol + _rtol * _max(abs({s}), '
+                             f'abs({new[i]})))')
+                inner.append('_total += _scaled * _scaled')
+        norm = f'sqrt(_total / {len(state)})'
+    else:  # |h| ‖e5‖² / √((‖e5‖² + 0.01 ‖e3‖²) n), 0 where both vanish
+        inner += ['_high = 0.0', '_low = 0.0']
+        for i, s in enumerate(state):
+            if varying[i]:
+                inner.append(f'_scale = _atol + _rtol * _max(abs({s}), abs({new[i]}))')
+                inner.append(f'_e5 = ({combination(e5, i)}) / _scale')
+                inner.append(f'_e3 = ({combination(e3, i)}) / _scale')
+                inner += ['_high += _e5 * _e5', '_low += _e3 * _e3']
+        norm = (f'(0.0 if _high == 0.0 and _low == 0.0 else '
+                f'abs(_h) * _high / sqrt((_high + 0.01 * _low) * {len(state)}))')
+    inner.append(f'return {_tuple(new)}, {_tuple(rates_new)}, {norm}')
     body += [f'{INDENT}def {name}(_t, _state, _inputs, _h, _rates):']
     body += [2 * INDENT + line for line in inner]
     body.append(f'{INDENT}return {name}')

@@ -1,9 +1,9 @@
 """The generated module of a declaration with attitudes (:mod:`nh_sim.mechanics.attitude`).
 
 The same closures as the other declared systems where they mean the same thing: the
-rates (floats and batches), the fused RK4 step, the fused Dormand–Prince 5(4) pair
-(``dopri5_pair``; both unless the declaration says ``fused=False``) and the energy vᵀp − L; the declaration's ``reported`` definitions
-(closure ``reported``). The discrete
+rates (floats and batches), the fused steps the declaration's ``fused`` names (the RK4
+step, the Dormand–Prince 5(4) pair ``dopri5_pair``, the 8(5,3) pair ``dop853_pair``) and
+the energy vᵀp − L; the declaration's ``reported`` definitions (closure ``reported``). The discrete
 Lagrange–d'Alembert step, the kinematic mode and the terms in (q, q') are not
 generated: the velocities of an attitude are not the derivatives of its coordinates.
 """
@@ -24,15 +24,19 @@ class AttitudeModule(Module):
                      _tuple)
         self.closure('rates_batch', 'rates on the rows of an (n, N) state batch.', [x, u],
                      eq.rates, _tuple, batch=True)
-        if self.declaration.fused:
-            # the fused step of x' = rates(x, u) in the state's order (which may interleave
-            # coordinates and speeds): Module.rk4 reads the rates as the "velocity"
-            self.eq = types.SimpleNamespace(state=eq.state, inputs=eq.inputs,
-                                            velocity=eq.rates, parameters=eq.parameters)
+        fused = self.declaration.fused
+        # the fused steps of x' = rates(x, u) in the state's order (which may interleave
+        # coordinates and speeds): Module.rk4 and embedded_pair read the rates as the
+        # "velocity"
+        self.eq = types.SimpleNamespace(state=eq.state, inputs=eq.inputs,
+                                        velocity=eq.rates, parameters=eq.parameters)
+        if 'rk4' in fused:
             self.rk4('rk4_step', 'step(t, state, inputs) -> the state after one RK4 step of '
                      'dt, the inputs held (the quaternion is not normalised here).', [])
-            embedded_pair(self, 'dopri5_pair', [])  # the fused Dormand–Prince 5(4) step
-            self.eq = eq
+        for method in ('dopri5', 'dop853'):  # the fused embedded pairs
+            if method in fused:
+                embedded_pair(self, f'{method}_pair', [], method)
+        self.eq = eq
         self.closure('energy', 'vᵀ ∂L/∂v − L = T₂ − T₀ + V on the chart.', [x], [eq.energy],
                      lambda o: o[0])
         if eq.reported:

@@ -230,6 +230,7 @@ ROLLING_BALL = AttitudeDeclaration(
     constraints=('x_dot - a*omega2 + Omega_plate*y', 'y_dot + a*omega1 - Omega_plate*x'),
     speeds=(('Omega1', 'Omega1'), ('Omega2', 'Omega2'), ('Omega3', 'Omega3')),
     inputs=(('force_x', 'x_dot'), ('force_y', 'y_dot')),  # u₁, u₂ at the centre
+    fused=('rk4', 'dopri5', 'dop853'),  # DOP853: its default integrator
 )
 
 SATELLITE = AttitudeDeclaration(
@@ -322,9 +323,10 @@ def _rattleback(name: str, surface: str, geometry, contact) -> AttitudeDeclarati
                      'y_dot - (R_21*v1 + R_22*v2 + R_23*v3)'),
         speeds=(('omega_1', 'omega_1'), ('omega_2', 'omega_2'), ('omega_3', 'omega_3')),
         order=('q_w', 'q_x', 'q_y', 'q_z', 'omega_1', 'omega_2', 'omega_3', 'x', 'y'),
-        # the generic RK4 and pairs over the generated rates are faster here than fused
-        # ones (bench/README.md, "stepping": 18.9 against 22.5 us an RK4 step)
-        fused=False,
+        # the fused DOP853 pair (the default integrator: compiled, bitwise the interpreted
+        # one); the generic RK4 and 5(4) pair over the generated rates are faster here
+        # interpreted than fused ones (bench/README.md, "stepping": 18.9 against 22.5 us)
+        fused=('dop853',),
     )
 
 

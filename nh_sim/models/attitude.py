@@ -45,10 +45,9 @@ class AttitudeModel(DeclaredModel):
         return super().stepper(mode, dt)
 
     def pair(self, mode, rtol, atol, method='dopri5'):
-        """The generated fused 5(4) pair where the module has one; a generic pair over the
-        generated rates otherwise (DOP853, or a module without fused steps)."""
-        if mode == 'dynamic' and not (method == 'dopri5'
-                                      and hasattr(self.generated, 'dopri5_pair')):
+        """The generated fused pair where the module has it (the declaration's ``fused``);
+        a generic pair over the generated rates otherwise."""
+        if mode == 'dynamic' and not hasattr(self.generated, f'{method}_pair'):
             return PAIRS[method](self._float_field(), rtol, atol)
         return super().pair(mode, rtol, atol, method)
 

@@ -69,11 +69,12 @@ class DeclaredModel(Model, LagrangianForm):
         return super().stepper(mode, dt)
 
     def pair(self, mode, rtol, atol, method='dopri5'):
-        """The generated fused Dormand–Prince 5(4) step of the dynamic mode (compilable;
-        the generic one over ``rate_field`` for the other modes and for DOP853)."""
-        if mode == 'dynamic' and method == 'dopri5' and hasattr(self.generated, 'dopri5_pair'):
-            return compilable(self.generated.dopri5_pair(*self._bound, float(rtol),
-                                                         float(atol)))
+        """The generated fused step of the embedded pair ``method`` in the dynamic mode
+        (``dopri5_pair``, ``dop853_pair``: compilable) where the module has it; the
+        generic one over ``rate_field`` otherwise."""
+        if mode == 'dynamic' and hasattr(self.generated, f'{method}_pair'):
+            return compilable(getattr(self.generated, f'{method}_pair')(
+                *self._bound, float(rtol), float(atol)))
         return super().pair(mode, rtol, atol, method)
 
     def energy(self, x):
