@@ -19,8 +19,9 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-COMPILED = ('cart_pendulum_sim', 'falling_disk_sim', 'knife_edge_sim', 'satellite_sim',
-            'sleigh_sim', 'toda_sim', 'unicycle_rotor_sim')  # test/test_compiled.py
+COMPILED = ('ball_sim', 'cart_pendulum_sim', 'falling_disk_sim', 'knife_edge_sim',
+            'rattleback_sim', 'satellite_sim', 'sleigh_sim', 'toda_sim',
+            'unicycle_rotor_sim')  # test/test_compiled.py
 CHILD = '''
 import json, os, sys, time
 os.environ['NH_SIM_COMPILE'] = '1'

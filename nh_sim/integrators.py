@@ -23,10 +23,11 @@ def rk4_step(f: VectorField, t: float, x: np.ndarray, u: np.ndarray, dt: float) 
     return x + (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
-def fixed_steps(step):
+def fixed_steps(step, project=None):
     """advance(k, dt, x, u, n) -> (state, done): up to n steps of ``step`` (step(t, x, u)
     on tuples, a generated fused RK4 step) from mode time k·dt, u held, as n calls of
-    it would take them; it stops before the first step that ends non-finite (done < n:
+    it would take them, each new state then ``project``\ ed (the model's constrain, where
+    it is one: :meth:`~nh_sim.models.base.Model.projection`); it stops before the first step that ends non-finite (done < n:
     the caller takes that step itself, for the fault it reports). Compiled with the step
     (:func:`nh_sim.compiled.compiled`): a publish period is then one call."""
     def advance(k, dt, x, u, n):
@@ -34,7 +35,7 @@ def fixed_steps(step):
             new = step((k + i) * dt, x, u)
             if not math.isfinite(sum(new)):
                 return x, i
-            x = new
+            x = new if project is None else project(new)
         return x, n
     return compilable(advance)
 
@@ -220,11 +221,12 @@ class ErrorControl:
     compiled with a compiled pair, :class:`nh_sim.simulation.Simulation`)."""
 
     def __init__(self, field, pair, rtol: float, atol: float,
-                 order: int = DOPRI5_ERROR_ORDER, cover=None) -> None:
+                 order: int = DOPRI5_ERROR_ORDER, cover=None, projection=None) -> None:
         self._field, self._pair = field, pair
         self.rtol, self.atol = rtol, atol
         self.order = order  # of the pair's error estimate: h ∝ err^(-1/(order+1))
-        self._cover = cover if cover is not None else controlled_steps(pair, order)
+        self._cover = cover if cover is not None else controlled_steps(pair, order,
+                                                                       projection)
         self.restart()
 
     def restart(self) -> None:
@@ -274,15 +276,19 @@ class ErrorControl:
 LANDED, STEPPED, TOO_MANY_STEPS, UNDERFLOW = range(4)  # how a call of cover ends
 
 
-def controlled_steps(pair, order: int):
+def controlled_steps(pair, order: int, projection=None):
     """cover(t, x, u, duration, h, k1, done, tries, one) -> (x, k1, h, done, tries,
     accepted, rejected, outcome, step, err): the steps of :class:`ErrorControl` over the
     interval [t, t + duration], from ``done`` into it with the proposal h and the rate
     k1 at x, to its end (outcome LANDED) or, if ``one``, to the end of the next accepted
     step (STEPPED: the caller's ``after_step`` acts there); TOO_MANY_STEPS or UNDERFLOW
-    at a fault (the last step and error norm tell it). Plain floats and tuples, so
-    numba compiles it with a compiled ``pair`` (:mod:`nh_sim.compiled`): an interval
-    is then one call of machine code."""
+    at a fault (the last step and error norm tell it). ``projection`` = (project(x),
+    rates(x, u)), if given, projects each accepted state (the model's constrain, where it
+    is one: :meth:`~nh_sim.models.base.Model.projection`) and takes the rate there, as
+    :meth:`ErrorControl.advance`'s ``after_step`` would. Plain floats and tuples, so
+    numba compiles it with a compiled ``pair`` and projection (:mod:`nh_sim.compiled`):
+    an interval is then one call of machine code."""
+    project, rates = projection if projection is not None else (None, None)
     exponent = -1.0 / (order + 1)
 
     def cover(t, x, u, duration, h, k1, done, tries, one):
@@ -311,7 +317,11 @@ def controlled_steps(pair, order: int):
             # a step shortened to land keeps the proposal unless its error asks for less
             h = step * factor if factor < 1.0 else max(h, step * factor)
             done = duration if landing else done + step
-            x, k1 = new, k7
+            if project is None:
+                x, k1 = new, k7
+            else:
+                x = project(new)
+                k1 = rates(x, u)
             if landing or one:
                 return (x, k1, h, done, tries, accepted, rejected,
                         LANDED if landing else STEPPED, step, err)

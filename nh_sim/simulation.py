@@ -28,14 +28,12 @@ def step_of(integrator: str, dt: float, publish_rate: float) -> float:
     return 1.0 / publish_rate if integrator in ERROR_CONTROLLED else dt
 
 
-def steps_freely(model: Model, mode: str) -> bool:
-    """Whether nothing acts on ``model``'s state between two steps of ``mode``: its
-    ``constrain`` and ``fault`` are the base model's, which leave a dynamic state alone
-    (the sleigh, the disks, the knife edge, the cart–pendulum, the Toda lattice; not the
-    attitude models' projections, the falls, the roller racer's joint stop or any
-    kinematic mode)."""
-    return mode == 'dynamic' and type(model).constrain is Model.constrain \
-        and type(model).fault is Model.fault
+def constrains(model: Model, mode: str) -> bool:
+    """Whether ``model``'s ``constrain`` may change a state of ``mode``: it is not the
+    base model's, which leaves a dynamic state alone (the attitude models' projections,
+    the roller racer's joint stop, any kinematic mode; not the sleigh, the disks, the
+    knife edge, the cart–pendulum, the Toda lattice)."""
+    return mode != 'dynamic' or type(model).constrain is not Model.constrain
 
 
 class Simulation:
@@ -104,28 +102,41 @@ class Simulation:
         """The model's stepper (or error control) of the mode, compiled if asked."""
         model = self._model
         machine = compiled if self._compiling else (lambda function: function)
+        # the model's constrain after every step where it may act: within the steps'
+        # loop where it is a projection the model writes for compiled code, else between
+        # the loop's calls (after_step), in Python
+        projection = model.projection(self.mode) if constrains(model, self.mode) else None
         if self.integrator in ERROR_CONTROLLED:
             rtol, atol = self.tolerance
             field, pair = model.rate_field(self.mode), model.pair(self.mode, rtol, atol,
                                                                   self.integrator)
             order = ERROR_ORDERS[self.integrator]
             fast = machine(pair)
+            fast_projection = None if projection is None else tuple(map(machine, projection))
+            machine_code = fast is not pair and (projection is None
+                                                 or fast_projection[0] is not projection[0])
             self._control = self._stepper = ErrorControl(
-                field, fast, rtol, atol, order,
-                cover=compiled(controlled_steps(fast, order)) if fast is not pair else None)
+                field, fast if machine_code else pair, rtol, atol, order,
+                cover=compiled(controlled_steps(fast, order, fast_projection))
+                if machine_code else None, projection=projection)
             # the same steps interpreted: where the compiled ones end in a fault, they name it
-            self._fallback = None if fast is pair else ErrorControl(field, pair, rtol, atol,
-                                                                    order)
-            # the model's constrain after each accepted step, where it may act
-            self._after_step = None if steps_freely(model, self.mode) else self._constrained
+            self._fallback = ErrorControl(field, pair, rtol, atol, order,
+                                          projection=projection) if machine_code else None
+            self._after_step = self._constrained if constrains(model, self.mode) \
+                and projection is None else None
             self._steps = None
         else:
             step = model.stepper(self.mode, self.dt)
             self._stepper = step if self.integrator == 'dla' else machine(step)  # (dla: unused)
             self._fallback = None if self._stepper is step else step
-            # n steps in one call where nothing acts between them (no constrain, no fault)
-            self._steps = machine(fixed_steps(self._stepper)) if self.integrator == 'rk4' \
-                and steps_freely(model, self.mode) else None
+            # n steps in one call where nothing acts between them but a projection (no
+            # fault), of a compilable step (on tuples: the generated fused ones)
+            free = self.integrator == 'rk4' and type(model).fault is Model.fault and \
+                self.mode == 'dynamic' and (not constrains(model, self.mode) or (
+                    projection is not None and getattr(step, 'compilable', False)))
+            fast = machine if self._stepper is not step else (lambda function: function)
+            self._steps = fast(fixed_steps(self._stepper, projection and fast(projection[0]))) \
+                if free else None
         if self._compiling and hasattr(self, '_values'):
             self._warm_up()
 
@@ -225,8 +236,8 @@ class Simulation:
         self.fault = fault
 
     def advance(self, n: int) -> None:
-        """``n`` calls of :meth:`step`; where nothing acts between the fixed RK4 steps
-        (:func:`steps_freely`), they are one call of the stepper's loop (compiled: a
+        """``n`` calls of :meth:`step`; where nothing but a projection acts between the
+        fixed RK4 steps (no fault, :meth:`~nh_sim.models.base.Model.projection`), they are one call of the stepper's loop (compiled: a
         publish period is one call of machine code), and from a step that ends non-finite
         on, :meth:`step` takes them."""
         done = 0

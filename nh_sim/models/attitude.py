@@ -19,6 +19,18 @@ from nh_sim.models.declared import DeclaredModel
 ATTITUDE_TOLERANCE = 1e-6  # | |P| − 1 | of a state given to the simulator
 
 
+def unit_quaternion(start: int):
+    """project(x) -> the float tuple x with its quaternion x[start:start + 4] normalised
+    (compilable: numba compiles it unchanged)."""
+    end = start + 4  # (slice bounds numba takes as constants: names, not expressions)
+
+    def project(x):
+        w, a, b, c = x[start], x[start + 1], x[start + 2], x[start + 3]
+        scale = 1.0 / math.sqrt(w * w + a * a + b * b + c * c)
+        return x[:start] + (w * scale, a * scale, b * scale, c * scale) + x[end:]
+    return compilable(project)
+
+
 class AttitudeModel(DeclaredModel):
     """A :class:`~nh_sim.models.declared.DeclaredModel` whose declaration has attitudes."""
 
@@ -53,17 +65,23 @@ class AttitudeModel(DeclaredModel):
 
     def __init__(self, **values: float) -> None:
         super().__init__(**values)
-        object.__setattr__(self, '_quaternion_starts', tuple(
-            part.start for part in self.declaration.quaternion_slices()))
+        object.__setattr__(self, '_projections', tuple(
+            unit_quaternion(part.start) for part in self.declaration.quaternion_slices()))
 
     def constrain(self, mode, t, x, command):
         """The state with each quaternion normalised, as a tuple of floats (the hot path)."""
-        state = list(x) if type(x) in (list, tuple) else [float(v) for v in x]
-        for i in self._quaternion_starts:
-            w, a, b, c = state[i:i + 4]
-            scale = 1.0 / math.sqrt(w * w + a * a + b * b + c * c)
-            state[i:i + 4] = w * scale, a * scale, b * scale, c * scale
-        return tuple(state)
+        state = tuple(x) if type(x) in (list, tuple) else tuple(float(v) for v in x)
+        for project in self._projections:
+            state = project(state)
+        return state
+
+    def projection(self, mode):
+        """The normalisation of a single attitude's quaternion and the generated rates
+        (several attitudes: None, normalised in Python)."""
+        if mode != 'dynamic' or len(self._projections) != 1 \
+                or type(self).constrain is not AttitudeModel.constrain:
+            return None
+        return self._projections[0], compilable(self._equations.rates)
 
     def state_problem(self, x):
         reason = super().state_problem(x)

@@ -311,6 +311,14 @@ class Model:
         declared models return a generated fused 5(4) pair."""
         return PAIRS[method](self.rate_field(mode), rtol, atol)
 
+    def projection(self, mode: str):
+        """(project(x) -> state, rates(x, u)), compilable (:mod:`nh_sim.compiled`), where
+        ``constrain`` in ``mode`` is ``project`` (a function of the state alone, on float
+        tuples) and ``rates`` the rate field there: the simulation then projects within
+        its compiled loops (nh_sim.integrators), the same arithmetic as ``constrain``
+        between them. None (this default): ``constrain`` acts in Python."""
+        return None
+
     def vector_field(self, mode: str):
         """``rate_field`` returning arrays (for array states and batches)."""
         field = self.rate_field(mode)
