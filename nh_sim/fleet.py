@@ -10,14 +10,38 @@ from __future__ import annotations
 
 import numpy as np
 
+from nh_sim.compiled import compilable, compile_errors, compiled
 from nh_sim.integrators import rk4_step
 from nh_sim.models.base import Model
 
 
-class FleetSimulation:
-    """N copies of ``model`` in ``mode`` stepped together by ``dt``."""
+def batch_steps(rates_batch, dt: float):
+    """advance(x, u, n) -> (states, done): up to n RK4 steps of dt of the (n, N) batch x
+    under the held (m, N) inputs u, ``rates_batch`` (a generated closure: a tuple of
+    rows) the vector field, the arithmetic of :func:`nh_sim.integrators.rk4_step`
+    element by element; it stops before the first step that leaves any vehicle
+    non-finite (done < n: the caller takes that step, freezing the vehicle). Numpy on
+    whole rows, so numba compiles it unchanged (:mod:`nh_sim.compiled`): a publish period
+    of the fleet is then one call of machine code, bitwise the interpreted one."""
+    half, sixth = 0.5 * dt, dt / 6.0
 
-    stepping = 'interpreted'  # numpy over the batch, not compiled (Simulation.stepping)
+    def advance(x, u, n):
+        for i in range(n):
+            k1 = np.vstack(rates_batch(x, u))
+            k2 = np.vstack(rates_batch(x + half * k1, u))
+            k3 = np.vstack(rates_batch(x + half * k2, u))
+            k4 = np.vstack(rates_batch(x + dt * k3, u))
+            new = x + sixth * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+            if not np.all(np.isfinite(new)):
+                return x, i
+            x = new
+        return x, n
+    return compilable(advance)
+
+
+class FleetSimulation:
+    """N copies of ``model`` in ``mode`` stepped together by ``dt``; :meth:`compile` has
+    the steps run as machine code (the same trajectories bitwise)."""
 
     def __init__(self, model: Model, mode: str, dt: float, initial_states) -> None:
         if not model.batchable:
@@ -26,6 +50,8 @@ class FleetSimulation:
             raise ValueError(f'{type(model).__name__} has no mode {mode!r}')
         self.mode = mode
         self.dt = float(dt)
+        self.compile_problem = None  # why compile() left the steps interpreted
+        self._compiling = False
         self.model = model
         initial = np.atleast_2d(np.asarray(initial_states, dtype=float))
         self.count = initial.shape[0]
@@ -36,6 +62,49 @@ class FleetSimulation:
         self._frozen = np.zeros(self.count, dtype=bool)
         for i, state in enumerate(initial):
             self.reset(i, state)
+
+    @property
+    def model(self) -> Model:
+        return self._model
+
+    @model.setter
+    def model(self, model: Model) -> None:
+        """Swap in a model with new parameters (the states kept); its steps compiled anew
+        if :meth:`compile` was called."""
+        self._model = model
+        # a period of steps in one call where nothing acts between them (the generated
+        # batch rates of the dynamic mode, no constrain)
+        rates = getattr(getattr(model, '_equations', None), 'rates_batch', None)
+        self._rates = rates if self.mode == 'dynamic' and rates is not None \
+            and type(model).constrain is Model.constrain else None
+        self._steps = self._interpreted = None if self._rates is None else \
+            batch_steps(self._rates, self.dt)
+        if self._compiling:
+            self._compile()
+
+    def compile(self) -> 'FleetSimulation':
+        """Step a period by machine code from now on where compiling is on
+        (:mod:`nh_sim.compiled`; compiled now, by a call of no steps, 0.5 s of CPU), and
+        again for every new model."""
+        self._compiling = True
+        self._compile()
+        return self
+
+    def _compile(self) -> None:
+        if self._steps is None:
+            return
+        self._steps = compiled(batch_steps(compiled(compilable(self._rates)), self.dt))
+        try:
+            self._steps(self.states, self.commands, 0)
+        except compile_errors() as error:
+            self._compiling, self.compile_problem = False, str(error).splitlines()[0]
+            self._steps = self._interpreted
+
+    @property
+    def stepping(self) -> str:
+        """'compiled' where a period's steps run as machine code, else 'interpreted'
+        (as :attr:`nh_sim.simulation.Simulation.stepping`)."""
+        return 'interpreted' if self._steps is self._interpreted else 'compiled'
 
     @property
     def time(self) -> float:
@@ -54,8 +123,15 @@ class FleetSimulation:
         self._frozen[i] = False
 
     def advance(self, n: int) -> None:
-        """``n`` calls of :meth:`step` (as :meth:`nh_sim.simulation.Simulation.advance`)."""
-        for _ in range(n):
+        """``n`` calls of :meth:`step` (as :meth:`nh_sim.simulation.Simulation.advance`):
+        while no vehicle is frozen, of the batch's steps in one call (:func:`batch_steps`)
+        up to a step that leaves one non-finite, which :meth:`step` takes."""
+        done = 0
+        if self._steps is not None and not self._frozen.any():
+            with np.errstate(all='ignore'):  # (an overflow: that step is taken again)
+                self.states, done = self._steps(self.states, self.commands, n)
+            self.steps += done
+        for _ in range(n - done):
             self.step()
 
     def step(self) -> None:

@@ -26,9 +26,10 @@ def rk4_step(f: VectorField, t: float, x: np.ndarray, u: np.ndarray, dt: float) 
 def fixed_steps(step, project=None):
     """advance(k, dt, x, u, n) -> (state, done): up to n steps of ``step`` (step(t, x, u)
     on tuples, a generated fused RK4 step) from mode time k·dt, u held, as n calls of
-    it would take them, each new state then ``project``\ ed (the model's constrain, where
-    it is one: :meth:`~nh_sim.models.base.Model.projection`); it stops before the first step that ends non-finite (done < n:
-    the caller takes that step itself, for the fault it reports). Compiled with the step
+    it would take them, each new state then projected by ``project`` (the model's
+    constrain, where it is one: :meth:`~nh_sim.models.base.Model.projection`); it stops
+    before the first step that ends non-finite (done < n: the caller takes that step
+    itself, for the fault it reports). Compiled with the step
     (:func:`nh_sim.compiled.compiled`): a publish period is then one call."""
     def advance(k, dt, x, u, n):
         for i in range(n):

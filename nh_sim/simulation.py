@@ -237,9 +237,10 @@ class Simulation:
 
     def advance(self, n: int) -> None:
         """``n`` calls of :meth:`step`; where nothing but a projection acts between the
-        fixed RK4 steps (no fault, :meth:`~nh_sim.models.base.Model.projection`), they are one call of the stepper's loop (compiled: a
-        publish period is one call of machine code), and from a step that ends non-finite
-        on, :meth:`step` takes them."""
+        fixed RK4 steps (no fault, :meth:`~nh_sim.models.base.Model.projection`), they
+        are one call of the stepper's loop (compiled: a publish period is one call of
+        machine code), and from a step that ends non-finite on, :meth:`step` takes
+        them."""
         done = 0
         if self._steps is not None and self.fault is None:
             try:

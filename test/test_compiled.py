@@ -13,8 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from nh_sim.fleet import FleetSimulation
 from nh_sim.main import SIMULATORS
-from nh_sim.models import ChaplyginSleigh
+from nh_sim.models import ChaplyginSleigh, VerticalDisk
 from nh_sim.simulation import Simulation
 from rosutil import REPO, NodeProcess, diagnostics_of, stop_all
 from shipped import HORIZON, shipped_simulation, shipped_values
@@ -78,6 +79,33 @@ def test_a_blow_up_is_the_same_fault_compiled(compiling, integrator):
             sim.advance(5)
         results.append((sim.fault, sim.state.tolist(), sim.steps))
     assert results[0][0] is not None and results[0] == results[1]
+
+
+@pytest.mark.parametrize('model', [VerticalDisk(), ChaplyginSleigh()],
+                         ids=lambda model: type(model).__name__)
+def test_a_fleet_steps_bitwise_the_same_compiled(compiling, model):
+    """fleet_sim's batch (FleetSimulation, a period of steps in one call): 40 vehicles
+    from random states under random efforts, one of them overflowing within the run
+    (frozen, the others going on), compiled and interpreted."""
+    rng = np.random.default_rng(3)
+    starts = rng.normal(size=(40, len(model.state_names)))
+    efforts = rng.normal(size=(len(model.input_names), 40))
+    starts[7, -1], efforts[-1, 7] = 1e154, 1e308  # the sleigh's ω², the disk's θ' overflow
+    runs = []
+    for compile_ in (False, True):
+        fleet = FleetSimulation(model, 'dynamic', 1e-3, starts)
+        fleet.commands = efforts.copy()
+        if compile_:
+            assert fleet.compile().stepping == 'compiled'
+        states = []
+        for _ in range(25):
+            fleet.advance(20)
+            states.append(fleet.states.copy())
+        runs.append((np.array(states), fleet.faults))
+    (interpreted, faults), (compiled, compiled_faults) = runs
+    assert faults == compiled_faults and sum(f is not None for f in faults) == 1
+    assert np.array_equal(compiled, interpreted)
+    assert not np.array_equal(interpreted[0], interpreted[-1])
 
 
 def payload(marker):

@@ -3,9 +3,9 @@
 The same closures as the other declared systems where they mean the same thing: the
 rates (floats and batches), the fused steps the declaration's ``fused`` names (the RK4
 step, the Dormand–Prince 5(4) pair ``dopri5_pair``, the 8(5,3) pair ``dop853_pair``) and
-the energy vᵀp − L; the declaration's ``reported`` definitions (closure ``reported``). The discrete
-Lagrange–d'Alembert step, the kinematic mode and the terms in (q, q') are not
-generated: the velocities of an attitude are not the derivatives of its coordinates.
+the energy vᵀp − L; the declaration's ``reported`` definitions (closure ``reported``).
+The discrete Lagrange–d'Alembert step, the kinematic mode and the terms in (q, q') are
+not generated: the velocities of an attitude are not the derivatives of its coordinates.
 """
 
 from __future__ import annotations

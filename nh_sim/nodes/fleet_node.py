@@ -68,8 +68,12 @@ class FleetNode(SimNode):
     def _build_simulation(self, values):
         if values['integrator'] != 'rk4':
             raise ParameterError('integrator', 'fleet_sim steps with rk4 only')
-        return FleetSimulation(self._model, self._mode, self._dt,
-                               [self._initial_state_of(name) for name in self._names])
+        sim = FleetSimulation(self._model, self._mode, self._dt,
+                              [self._initial_state_of(name) for name in self._names]).compile()
+        if sim.compile_problem is not None:  # (nh_sim.compiled)
+            self.get_logger().warning(f'stepping interpreted: numba cannot compile the '
+                                      f'steps ({sim.compile_problem})')
+        return sim
 
     @property
     def sim_time(self) -> float:
