@@ -588,7 +588,8 @@ class SimNode(GuardedNode):
         """(vehicle, state, outputs, efforts) of every vehicle now."""
         sim = self._sim
         try:
-            return [(self._vehicles[0], sim.state, self._model.outputs(sim.state),
+            state = sim.state  # (a new array each time it is read)
+            return [(self._vehicles[0], state, self._model.outputs(state),
                      sim.applied_efforts())]
         except (ArithmeticError, ValueError) as error:
             sim.fault = sim.fault or f'{type(error).__name__} ({error}) in the outputs'
