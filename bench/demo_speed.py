@@ -32,13 +32,14 @@ NOT_ONE_MODEL = ('fleet_sim', 'declared_sim')
 
 def run(executable: str, compile_: bool) -> tuple[float, np.ndarray, str]:
     """(least CPU s of the demo, its published states, stepping) of ``REPEATS`` runs."""
-    best, states, stepping = np.inf, None, ''
+    best, states = np.inf, None
+    sim = shipped_simulation(executable)
+    if compile_:
+        sim.compile()
+    start_state = sim.state
+    period = max(1, round(1.0 / (shipped_values(executable)['publish_rate'] * sim.dt)))
     for _ in range(REPEATS):
-        sim = shipped_simulation(executable)
-        if compile_:
-            sim.compile()
-        stepping = sim.stepping
-        period = max(1, round(1.0 / (shipped_values(executable)['publish_rate'] * sim.dt)))
+        sim.reset(start_state)  # (the same run again: the mode's time and control restart)
         published = []
         start = time.process_time()
         for _ in range(round(HORIZON / (period * sim.dt))):
@@ -46,7 +47,7 @@ def run(executable: str, compile_: bool) -> tuple[float, np.ndarray, str]:
             published.append(sim.state)
         best = min(best, time.process_time() - start)
         states = np.array(published)
-    return best, states, stepping
+    return best, states, sim.stepping
 
 
 def main(argv) -> None:
