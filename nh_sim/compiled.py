@@ -14,8 +14,8 @@ unchanged (:func:`compilable`: the generated fused steps, the integrators' loops
 :class:`~nh_sim.simulation.Simulation` replaces its stepper by the compiled one only when
 :meth:`~nh_sim.simulation.Simulation.compile` is called (the simulator node does, at
 start: a long run). The generated closures hold their parameter values as constants, so
-every model (every parameter set) is compiled anew, 0.3–1.4 s of CPU each
-(bench/compiling.py, doc/building.md): a test that builds hundreds of models and steps
+every model (every parameter set) is compiled anew, 0.3–1.4 s of CPU each, 5–10 s for
+the fused DOP853 pairs of the ball and the rattleback (bench/compiling.py, doc/building.md): a test that builds hundreds of models and steps
 each a few hundred times would spend its time compiling.
 
 Compiled code lives in memory only: there is no on-disk cache (``cache=False``: numba's

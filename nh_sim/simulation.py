@@ -144,7 +144,7 @@ class Simulation:
         """Step by machine code from now on where the model's steps are compilable and
         compiling is on (:mod:`nh_sim.compiled`): the same trajectory as interpreted (the
         same arithmetic). They compile now, by a call on the current state whose result
-        is dropped (0.3–1.4 s of CPU, doc/building.md), and again for every new model
+        is dropped (0.3–10 s of CPU, doc/building.md), and again for every new model
         (parameters)."""
         if not self._compiling:
             self._compiling = True
