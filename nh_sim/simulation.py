@@ -102,15 +102,21 @@ class Simulation:
         """The model's stepper (or error control) of the mode, compiled if asked."""
         model = self._model
         machine = compiled if self._compiling else (lambda function: function)
-        # the model's constrain after every step where it may act: within the steps'
-        # loop where it is a projection the model writes for compiled code, else between
-        # the loop's calls (after_step), in Python
-        projection = model.projection(self.mode) if constrains(model, self.mode) else None
+
+        def projection_of(step):
+            """The model's constrain after every step where it may act: within the loop
+            of a compilable ``step`` (on tuples: the generated ones) where it is a
+            projection the model writes for compiled code (else None: between the loop's
+            calls, in Python)."""
+            return model.projection(self.mode) if constrains(model, self.mode) \
+                and getattr(step, 'compilable', False) else None
+
         if self.integrator in ERROR_CONTROLLED:
             rtol, atol = self.tolerance
             field, pair = model.rate_field(self.mode), model.pair(self.mode, rtol, atol,
                                                                   self.integrator)
             order = ERROR_ORDERS[self.integrator]
+            projection = projection_of(pair)
             fast = machine(pair)
             fast_projection = None if projection is None else tuple(map(machine, projection))
             machine_code = fast is not pair and (projection is None
@@ -130,10 +136,11 @@ class Simulation:
             self._stepper = step if self.integrator == 'dla' else machine(step)  # (dla: unused)
             self._fallback = None if self._stepper is step else step
             # n steps in one call where nothing acts between them but a projection (no
-            # fault), of a compilable step (on tuples: the generated fused ones)
+            # fault)
+            projection = projection_of(step)
             free = self.integrator == 'rk4' and type(model).fault is Model.fault and \
-                self.mode == 'dynamic' and (not constrains(model, self.mode) or (
-                    projection is not None and getattr(step, 'compilable', False)))
+                self.mode == 'dynamic' and (projection is not None
+                                            or not constrains(model, self.mode))
             fast = machine if self._stepper is not step else (lambda function: function)
             self._steps = fast(fixed_steps(self._stepper, projection and fast(projection[0]))) \
                 if free else None
