@@ -155,35 +155,31 @@ def test_a_planted_numba_cache_is_never_loaded(compiling, monkeypatch, tmp_path)
 
 @pytest.fixture(scope='module')
 def sleighs():
-    """Paused sleigh_sim nodes from the shipped config: dopri5 (the compiled pair and
-    loop over an interval) and rk4 (a period of fixed steps in one call), each stepping
-    compiled and interpreted."""
+    """Two paused sleigh_sim nodes from the shipped config (dopri5: the compiled pair and
+    loop over an interval), one stepping compiled, one interpreted (one pair: the fixed
+    steps' loop compiled is the in-process tests' above, the node's path is the same)."""
     import os
     processes, before = {}, os.environ['NH_SIM_COMPILE']
-    for integrator in ('dopri5', 'rk4'):
-        for stepping, flag in (('compiled', '1'), ('interpreted', '0')):
-            os.environ['NH_SIM_COMPILE'] = flag  # inherited by the process only
-            try:
-                processes[integrator, stepping] = NodeProcess(
-                    'sleigh_sim', '--params-file', str(REPO / 'config/sleigh_sim.yaml'),
-                    '-r', f'__ns:=/test_{integrator}_{stepping}', '-p', 'paused:=true',
-                    '-p', f'integrator:={integrator}')
-            finally:
-                os.environ['NH_SIM_COMPILE'] = before
+    for stepping, flag in (('compiled', '1'), ('interpreted', '0')):
+        os.environ['NH_SIM_COMPILE'] = flag  # inherited by the process only
+        try:
+            processes[stepping] = NodeProcess(
+                'sleigh_sim', '--params-file', str(REPO / 'config/sleigh_sim.yaml'),
+                '-r', f'__ns:=/test_{stepping}', '-p', 'paused:=true')
+        finally:
+            os.environ['NH_SIM_COMPILE'] = before
     yield processes
     codes = stop_all(processes.values())
     assert codes == [0] * len(codes), codes
 
 
-@pytest.mark.parametrize('integrator', ['dopri5', 'rk4'])
-def test_a_node_stepping_compiled_publishes_what_an_interpreted_one_does(
-        sleighs, probe, integrator):
+def test_a_node_stepping_compiled_publishes_what_an_interpreted_one_does(sleighs, probe):
     from diagnostic_msgs.msg import DiagnosticArray
     from nav_msgs.msg import Odometry
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     published = {}
     for stepping in ('compiled', 'interpreted'):
-        process, ns = sleighs[integrator, stepping], f'/test_{integrator}_{stepping}'
+        process, ns = sleighs[stepping], f'/test_{stepping}'
         topics = [f'{ns}/odom']  # (the sleigh has no joints)
         probe.listen(Odometry, topics[0])
         probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{ns}/') or {}).get('stepping')
