@@ -13,8 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from nh_sim.fleet import FleetSimulation
 from nh_sim.main import SIMULATORS
-from nh_sim.models import ChaplyginSleigh
+from nh_sim.models import ChaplyginSleigh, VerticalDisk
 from nh_sim.simulation import Simulation
 from rosutil import REPO, NodeProcess, diagnostics_of, stop_all
 from shipped import HORIZON, shipped_simulation, shipped_values
@@ -22,10 +23,10 @@ from shipped import HORIZON, shipped_simulation, shipped_values
 numba = pytest.importorskip('numba')
 
 # the models whose steps are generated fused ones that steps_freely or a compiled pair
-# covers (the others step interpreted either way: attitude models with DOP853, the
-# hand-written rigid body, kinematic and shape modes)
-COMPILED = {'cart_pendulum_sim', 'falling_disk_sim', 'knife_edge_sim', 'satellite_sim',
-            'sleigh_sim', 'toda_sim', 'unicycle_rotor_sim'}
+# covers (the others step interpreted either way: the hand-written rigid body, kinematic
+# and shape modes)
+COMPILED = {'ball_sim', 'cart_pendulum_sim', 'falling_disk_sim', 'knife_edge_sim',
+            'rattleback_sim', 'satellite_sim', 'sleigh_sim', 'toda_sim', 'unicycle_rotor_sim'}
 SINGLE = sorted(set(SIMULATORS) - {'fleet_sim', 'declared_sim'})
 
 
@@ -80,6 +81,33 @@ def test_a_blow_up_is_the_same_fault_compiled(compiling, integrator):
     assert results[0][0] is not None and results[0] == results[1]
 
 
+@pytest.mark.parametrize('model', [VerticalDisk(), ChaplyginSleigh()],
+                         ids=lambda model: type(model).__name__)
+def test_a_fleet_steps_bitwise_the_same_compiled(compiling, model):
+    """fleet_sim's batch (FleetSimulation, a period of steps in one call): 40 vehicles
+    from random states under random efforts, one of them overflowing within the run
+    (frozen, the others going on), compiled and interpreted."""
+    rng = np.random.default_rng(3)
+    starts = rng.normal(size=(40, len(model.state_names)))
+    efforts = rng.normal(size=(len(model.input_names), 40))
+    starts[7, -1], efforts[-1, 7] = 1e154, 1e308  # the sleigh's ω², the disk's θ' overflow
+    runs = []
+    for compile_ in (False, True):
+        fleet = FleetSimulation(model, 'dynamic', 1e-3, starts)
+        fleet.commands = efforts.copy()
+        if compile_:
+            assert fleet.compile().stepping == 'compiled'
+        states = []
+        for _ in range(25):
+            fleet.advance(20)
+            states.append(fleet.states.copy())
+        runs.append((np.array(states), fleet.faults))
+    (interpreted, faults), (compiled, compiled_faults) = runs
+    assert faults == compiled_faults and sum(f is not None for f in faults) == 1
+    assert np.array_equal(compiled, interpreted)
+    assert not np.array_equal(interpreted[0], interpreted[-1])
+
+
 def payload(marker):
     """Pickled bytes whose loading creates the file ``marker`` (as a planted cache would
     run its code)."""
@@ -127,35 +155,31 @@ def test_a_planted_numba_cache_is_never_loaded(compiling, monkeypatch, tmp_path)
 
 @pytest.fixture(scope='module')
 def sleighs():
-    """Paused sleigh_sim nodes from the shipped config: dopri5 (the compiled pair and
-    loop over an interval) and rk4 (a period of fixed steps in one call), each stepping
-    compiled and interpreted."""
+    """Two paused sleigh_sim nodes from the shipped config (dopri5: the compiled pair and
+    loop over an interval), one stepping compiled, one interpreted (one pair: the fixed
+    steps' loop compiled is the in-process tests' above, the node's path is the same)."""
     import os
     processes, before = {}, os.environ['NH_SIM_COMPILE']
-    for integrator in ('dopri5', 'rk4'):
-        for stepping, flag in (('compiled', '1'), ('interpreted', '0')):
-            os.environ['NH_SIM_COMPILE'] = flag  # inherited by the process only
-            try:
-                processes[integrator, stepping] = NodeProcess(
-                    'sleigh_sim', '--params-file', str(REPO / 'config/sleigh_sim.yaml'),
-                    '-r', f'__ns:=/test_{integrator}_{stepping}', '-p', 'paused:=true',
-                    '-p', f'integrator:={integrator}')
-            finally:
-                os.environ['NH_SIM_COMPILE'] = before
+    for stepping, flag in (('compiled', '1'), ('interpreted', '0')):
+        os.environ['NH_SIM_COMPILE'] = flag  # inherited by the process only
+        try:
+            processes[stepping] = NodeProcess(
+                'sleigh_sim', '--params-file', str(REPO / 'config/sleigh_sim.yaml'),
+                '-r', f'__ns:=/test_{stepping}', '-p', 'paused:=true')
+        finally:
+            os.environ['NH_SIM_COMPILE'] = before
     yield processes
     codes = stop_all(processes.values())
     assert codes == [0] * len(codes), codes
 
 
-@pytest.mark.parametrize('integrator', ['dopri5', 'rk4'])
-def test_a_node_stepping_compiled_publishes_what_an_interpreted_one_does(
-        sleighs, probe, integrator):
+def test_a_node_stepping_compiled_publishes_what_an_interpreted_one_does(sleighs, probe):
     from diagnostic_msgs.msg import DiagnosticArray
     from nav_msgs.msg import Odometry
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     published = {}
     for stepping in ('compiled', 'interpreted'):
-        process, ns = sleighs[integrator, stepping], f'/test_{integrator}_{stepping}'
+        process, ns = sleighs[stepping], f'/test_{stepping}'
         topics = [f'{ns}/odom']  # (the sleigh has no joints)
         probe.listen(Odometry, topics[0])
         probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{ns}/') or {}).get('stepping')
