@@ -4,8 +4,7 @@ free-running (real_time_factor 1, then 4), the planner or the simulator started 
 (the other once the first is up). One pair of processes serves every test of its
 configuration. The car reaches goal poses with the steering straight within 1 mm and
 1 mrad, parks 0.5 m sideways, and on the way the steering angle and rate that car_sim
-publishes stay within its limits (and car_sim clipped no command). The free-running
-configurations are skipped while they do not pass reliably here (FREE_RUNNING_OPEN)."""
+publishes stay within its limits (and car_sim clipped no command)."""
 
 import math
 
@@ -22,14 +21,9 @@ from rosutil import (REPO, NodeProcess, diagnostics_of, goal_msg, stamp_ns, stam
 CAR = SteeringRateCar()  # car_sim's shipped geometry and limits are the model's defaults
 TOLERANCE = 1e-3  # m; rad of heading and of steering (config/planner_car.yaml)
 DONE = ('arrived', 'failed', 'refused')
-FREE_RUNNING_OPEN = pytest.mark.skip(reason=(
-    'free-running (issue 30, open): on the shared 2-core machine at load 30-100 the '
-    'residual steering error (2e-3 .. 1e-2 rad) outlasts 5 corrections in about half the '
-    'runs: a correction swings the steering at its full limit however small the error'))
 CONFIGURATIONS = [pytest.param((lockstep, planner_first),
                                id=f'{"lockstep" if lockstep else "free"}-'
-                                  f'{"planner" if planner_first else "sim"}-first',
-                               marks=() if lockstep else FREE_RUNNING_OPEN)
+                                  f'{"planner" if planner_first else "sim"}-first')
                   for lockstep in (True, False) for planner_first in (True, False)]
 
 

@@ -49,8 +49,10 @@ EXCURSION_GROWTH, EXCURSION_TRIES = 1.1, 80  # the excursions E tried: E_0 × 1.
 SAMPLES = 200  # points of a step at which the limits are checked
 RATE_MARGIN = 1.02  # the durations leave 2 % to the steering-rate and speed limits
 NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step
-STEERING_GAIN = 0.3  # of the steering angle's error taken out per period (stable for
-#                     commands up to about four periods late)
+MIN_LINE_TIME = 1.0
+MIN_BRACKET_TIME = 2.0  # s: a bracket step lasts at least this: a small one steers slowly,
+#                          and the jitter of the commands' lateness errs by less
+KEPT_ERROR = 0.5  # of the tolerance: a heading or lateral error below it gets no bracket step
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
 
@@ -282,12 +284,16 @@ def _bracket_step(design, change: float, z0, limits: Limits, what: str, shortest
                       f'and |heading| < {CHART_HEADING} rad from the goal')
 
 
-def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPlan:
+def plan_car(start, goal, limits: Limits, period: float | None = None,
+             within=(NEGLIGIBLE, NEGLIGIBLE)) -> CarPlan:
     """Murray–Sastry steering of the car from ``start`` (x, y, θ, φ) to the pose ``goal``
     (x, y, θ) with the steering straight, within ``limits``; :class:`PlanRefused` says why
     a goal cannot be reached. With a control ``period`` (s) every step lasts a whole
-    number of periods, at least ``MIN_PERIODS`` (stretched: slower, the same path), so that
-    inputs held over each period from its midpoint follow the plan to second order."""
+    number of periods, at least ``MIN_PERIODS`` (a bracket step ``MIN_BRACKET_TIME``;
+    stretched: slower, the same path), so that inputs held over each period from its
+    midpoint follow the plan to second order. A tan(heading) and a lateral offset (m)
+    already ``within`` (the pair) need no bracket step (a correction then only straightens the steering and
+    drives straight: first-order steps, whose errors are as small as the change)."""
     relative = pose_in_frame(goal, start[:3])
     relative[2] = wrap(relative[2])
     if not abs(relative[2]) < CHART_HEADING:
@@ -302,19 +308,27 @@ def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPla
             step, z = _within(design(z), z, limits)  # within: |φ| falls, θ is kept
             steps.append(step)
     # the excursions begin where |x2| ≤ tan φ_max / l would first hold (x2's amplitudes
-    # above), a little short of it
-    max_x2 = math.tan(limits.max_steering_angle) / limits.wheelbase
-    for design, index, what, shortest in (
-            (first_bracket, 2, 'tan(heading)', lambda d: abs(d) / (math.pi * max_x2)),
+    # above), a little short of it, or where the excursion in wheelbases equals the
+    # amplitude of l x2 (about the steering angle's, rad), if that is longer: a small
+    # change then moves the car and its steering by small amounts (the square root of
+    # Δx3, the cube root of Δx4), and so do the errors of the commands taken late, so that
+    # the corrections converge
+    l = limits.wheelbase
+    max_x2 = math.tan(limits.max_steering_angle) / l
+    for design, index, what, shortest, balanced in (
+            (first_bracket, 2, 'tan(heading)', lambda d: abs(d) / (math.pi * max_x2),
+             lambda d: l * math.sqrt(abs(d) / math.pi)),
             (second_bracket, 3, 'the lateral offset',
-             lambda d: math.sqrt(2 * abs(d) / (math.pi * max_x2)))):
-        if abs(z[index]) > NEGLIGIBLE:
+             lambda d: math.sqrt(2 * abs(d) / (math.pi * max_x2)),
+             lambda d: l * (2 * abs(d) / (math.pi * l)) ** (1 / 3))):
+        if abs(z[index]) > max(within[index - 2], NEGLIGIBLE):
             step, z = _bracket_step(design, -z[index], z, limits, what,
-                                    0.8 * shortest(z[index]))
+                                    max(0.8 * shortest(z[index]), balanced(z[index])))
             steps.append(step)
     if period is not None:
-        steps = [step.stretched(math.ceil(max(step.duration / period, MIN_PERIODS) - 1e-9)
-                                * period / step.duration) for step in steps]
+        steps = [step.stretched(math.ceil(max(step.duration / period, MIN_PERIODS,
+                                              (MIN_BRACKET_TIME if step.level else MIN_LINE_TIME) / period)
+                                          - 1e-9) * period / step.duration) for step in steps]
     return CarPlan(goal, to_chained([*relative, start[3]], limits.wheelbase), steps,
                    limits.wheelbase)
 
@@ -330,10 +344,13 @@ class CarSteering:
     """Drives the car to a goal on measured states, one held command a control period: the
     plan's inputs at the period's midpoint (open loop within a plan: commands that come
     late by about the same time, as to a free-running simulator, follow the same path
-    later, its steps starting and ending at rest); at a plan's end, within ``tolerance``
-    (position m, heading and steering rad) it has arrived, else a correction is planned
-    from the measured state (at most ``max_corrections``; each one is smaller, the held
-    inputs' error being second order in the period)."""
+    later, its steps starting and ending at rest). After a plan's end it holds (0, 0)
+    until two measurements in a row are equal (the car at rest: every late command taken);
+    then, within ``tolerance`` (position m, heading and steering rad) it has arrived, else
+    a correction is planned from the measured state (at most ``max_corrections``; each
+    one is smaller: its excursions scale with the error, the held inputs' error is second
+    order in the period, and errors within ``KEPT_ERROR`` of the tolerance get no bracket
+    step)."""
 
     def __init__(self, limits: Limits, period: float, tolerance=(1e-3, 1e-3),
                  max_corrections: int = 6) -> None:
@@ -349,12 +366,14 @@ class CarSteering:
 
     def _plan(self, time: float, state) -> None:
         try:
-            self.plan = plan_car(state, self.goal, self.limits, self.period)
+            self.plan = plan_car(state, self.goal, self.limits, self.period,
+                                 (KEPT_ERROR * self.tolerance[1], KEPT_ERROR * self.tolerance[0]))
         except PlanRefused as refusal:
             self.status, self.reason, self.plan = Status.FAILED, str(refusal), None
             raise
         self.start, self.status, self.reason = time, Status.MOVING, ''
         self.plans_made += 1
+        self.ended_at = None  # the state measured first after the plan's end
 
     def errors(self, state) -> tuple[float, float, float]:
         """(position m, heading rad, steering rad) of ``state`` from the goal."""
@@ -366,6 +385,10 @@ class CarSteering:
         if self.status is not Status.MOVING:
             return 0.0, 0.0
         if time - self.start >= self.plan.duration - 1e-9 * self.period:
+            state = tuple(float(v) for v in state[:4])
+            if state != self.ended_at:  # not yet at rest
+                self.ended_at = state
+                return 0.0, 0.0
             position, heading, steering = self.errors(state)
             if position <= self.tolerance[0] and max(heading, steering) <= self.tolerance[1]:
                 self.status = Status.ARRIVED
@@ -380,8 +403,4 @@ class CarSteering:
                 self._plan(time, state)
             except PlanRefused:
                 return 0.0, 0.0
-        elapsed = time - self.start
-        speed, rate = self.plan.inputs(elapsed + 0.5 * self.period)
-        rate += STEERING_GAIN * (self.plan.state(elapsed)[3] - state[3]) / self.period
-        limit = self.limits.max_steering_rate
-        return speed, min(max(rate, -limit), limit)
+        return self.plan.inputs(time - self.start + 0.5 * self.period)
