@@ -9,5 +9,5 @@
     plant_node: car_sim        # wheelbase, max_steering_angle, max_steering_rate read from it
     control_rate: 50.0         # Hz of odometry stamp time (zero-order hold)
     goal_tolerance: [0.001, 0.001]  # m; rad of heading and of steering
-    max_corrections: 5         # manoeuvres planned from the measured state after the first
+    max_corrections: 10        # manoeuvres planned from the measured state after the first
     max_speed: 1.0             # m/s: each step is stretched until it stays below

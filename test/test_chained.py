@@ -155,10 +155,11 @@ def test_goals_out_of_the_chart_are_refused():
         plan_car([0, 0, 0, 0.7], [1, 0, 0], LIMITS)
 
 
-def closed_loop(start, goal, tolerance, period=0.02, late=0.0):
+def closed_loop(start, goal, tolerance, period=0.02, late=0.0, stall=(math.inf, 0.0)):
     """The simulator's steering-rate car (RK4, 1 ms) under CarSteering's commands, one held
     over each control period, each taken by the car up to ``late`` s after its measurement
-    (uniformly at random, in order: a free-running simulator and a busy planner):
+    (uniformly at random, in order: a free-running simulator and a busy planner), none
+    measured over ``stall`` = (from s, for s) (a planner that stalls):
     (steering, simulation, peak |v|, peak |ω|, peak |φ|)."""
     car = SteeringRateCar(wheelbase=WHEELBASE, max_steering_angle=LIMITS.max_steering_angle,
                           max_steering_rate=LIMITS.max_steering_rate)
@@ -169,8 +170,9 @@ def closed_loop(start, goal, tolerance, period=0.02, late=0.0):
     steering.set_goal(goal, 0.0, start)
     peaks, pending, rng = np.zeros(3), [], np.random.default_rng(30)
     while steering.status is Status.MOVING and sim.time < 100.0:
-        pending.append((sim.time + rng.uniform(0.0, late),
-                        steering.command(sim.time, sim.state[:4])))
+        if not stall[0] <= sim.time < stall[0] + stall[1]:
+            pending.append((sim.time + rng.uniform(0.0, late),
+                            steering.command(sim.time, sim.state[:4])))
         for _ in range(round(period / sim.dt)):
             while pending and pending[0][0] <= sim.time + 1e-12:
                 sim.command = pending.pop(0)[1]
@@ -202,9 +204,10 @@ def test_the_closed_loop_reaches_the_goal_with_the_steering_straight(tolerance):
 @pytest.mark.parametrize('late', [0.04, 0.08])
 def test_commands_taken_late_still_reach_the_goal(late):
     """Commands taken up to 2 and 4 periods late, at random: each step starts and ends at
-    rest and the steering angle's error is fed back (STEERING_GAIN), so the car arrives
-    within 1 mm and 1 mrad, at rest, with the steering straight (open loop, the steering
-    alone drifted 3e-2 rad from the jitter of 2 periods and never arrived)."""
+    rest, and the corrections' excursions scale with the error, so the car arrives within
+    1 mm and 1 mrad, at rest, with the steering straight (when every correction swung the
+    steering to its limit, the steering's error from the jitter of 2 periods stayed at
+    2e-3 to 1e-2 rad)."""
     steering, sim, speed, rate, steer_peak = closed_loop([0.0, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0],
                                                          (1e-3, 1e-3), late=late)
     assert steering.status is Status.ARRIVED, steering.reason
@@ -214,3 +217,34 @@ def test_commands_taken_late_still_reach_the_goal(late):
     assert position <= 1e-3 and max(heading, steer) <= 1e-3 and sim.state[4] == 0.0
     assert speed <= LIMITS.max_speed and rate <= LIMITS.max_steering_rate
     assert steer_peak <= LIMITS.max_steering_angle
+
+
+@pytest.mark.parametrize('late', [0.12, 0.2])
+def test_commands_taken_up_to_ten_periods_late_reach_the_goal(late):
+    """Up to 6 and 10 periods late at random (a loaded machine at real-time factor 4): the
+    goals of test/test_car_planner.py within 1 mm and 1 mrad, the steering straight, the
+    limits kept (corrections planned with the steering at its limit however small the
+    error never arrived from 6 periods on)."""
+    for goal in [(0.8, -0.4, 0.5), (-0.3, 0.2, -0.3), (0.0, 0.5, 0.0)]:
+        steering, sim, speed, rate, steer_peak = closed_loop([0.0, 0.0, 0.0, 0.0], goal,
+                                                             (1e-3, 1e-3), late=late)
+        assert steering.status is Status.ARRIVED, steering.reason
+        position, heading, steer = steering.errors(sim.state[:4])
+        print(f'late up to {late} s, {goal}: {steering.corrections} corrections, '
+              f'{position:.1e} m, {heading:.1e} rad, steering {steer:.1e} rad')
+        assert position <= 1e-3 and max(heading, steer) <= 1e-3
+        assert speed <= LIMITS.max_speed and rate <= LIMITS.max_steering_rate
+        assert steer_peak <= LIMITS.max_steering_angle
+
+
+def test_a_stalled_planner_gives_the_plan_up_and_corrects():
+    """No command for 0.4 s in the middle of a plan (the car holding the last one, moving):
+    the next command is late by more than MAX_LATENESS, the plan is given up, the car
+    stopped, and a correction planned from where it stands reaches the goal."""
+    steering, sim, *_ = closed_loop([0.0, 0.0, 0.0, 0.0], (0.0, 0.5, 0.0), (1e-3, 1e-3),
+                                    stall=(3.0, 0.4))
+    assert steering.given_up == 1 and steering.status is Status.ARRIVED, steering.reason
+    position, heading, steer = steering.errors(sim.state[:4])
+    print(f'stalled 0.4 s: {steering.corrections} corrections, {position:.1e} m, '
+          f'{heading:.1e} rad, steering {steer:.1e} rad')
+    assert position <= 1e-3 and max(heading, steer) <= 1e-3

@@ -126,6 +126,11 @@ class CarPlanner:
                 self._reason = steering.reason
                 self._publish_diagnostics()
         if steering.plan is not None and steering.plans_made != self._plans_published:
+            if steering.corrections:
+                self._node.get_logger().info(
+                    f'correction {steering.corrections} at t = {stamp:.3f} s from '
+                    '(position m, heading rad, steering rad) = ('
+                    + ', '.join(f'{e:.2e}' for e in steering.errors(state)) + ')')
             self._publish_plan()
         self._publish_command(self._held)
 
@@ -222,6 +227,7 @@ class CarPlanner:
             'final_heading_error': f'{errors[1]:.6e}',
             'final_steering_error': f'{errors[2]:.6e}',
             'corrections': str(steering.corrections if steering else 0),
+            'plans_given_up': str(steering.given_up if steering else 0),
             'rejected_goals': str(self._rejected_goals),
             'ignored_odom': str(self._ignored_odom),
             'callback_exceptions': str(self._node.callback_exception_count),
