@@ -106,7 +106,6 @@ def pair(request, module_probe):
     rig = Pair(module_probe, *request.param)
     yield rig
     codes = rig.stop()
-    for p in rig.processes: print(p.output()[-6000:])
     assert codes == [0, 0], [p.output()[-3000:] for p in rig.processes]
 
 

@@ -237,14 +237,14 @@ def test_commands_taken_up_to_ten_periods_late_reach_the_goal(late):
         assert steer_peak <= LIMITS.max_steering_angle
 
 
-def test_a_stalled_planner_gives_the_plan_up_and_corrects():
-    """No command for 0.4 s in the middle of a plan (the car holding the last one, moving):
-    the next command is late by more than MAX_LATENESS, the plan is given up, the car
-    stopped, and a correction planned from where it stands reaches the goal."""
+def test_a_planner_that_stalls_mid_plan_still_reaches_the_goal():
+    """No command for 1 s in the middle of parking (the car holding the last one, moving
+    and steering): the plan's end is judged once the car is at rest, and corrections
+    planned from where it stands reach the goal within 1 mm and 1 mrad."""
     steering, sim, *_ = closed_loop([0.0, 0.0, 0.0, 0.0], (0.0, 0.5, 0.0), (1e-3, 1e-3),
-                                    stall=(3.0, 0.4))
-    assert steering.given_up == 1 and steering.status is Status.ARRIVED, steering.reason
+                                    stall=(3.0, 1.0))
+    assert steering.status is Status.ARRIVED, steering.reason
     position, heading, steer = steering.errors(sim.state[:4])
-    print(f'stalled 0.4 s: {steering.corrections} corrections, {position:.1e} m, '
+    print(f'stalled 1 s: {steering.corrections} corrections, {position:.1e} m, '
           f'{heading:.1e} rad, steering {steer:.1e} rad')
-    assert position <= 1e-3 and max(heading, steer) <= 1e-3
+    assert steering.corrections >= 1 and position <= 1e-3 and max(heading, steer) <= 1e-3

@@ -52,8 +52,6 @@ NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step; an angle's r
 MIN_LINE_TIME = 1.0
 MIN_BRACKET_TIME = 2.0  # s: a bracket step lasts at least this: a small one steers slowly,
 #                          and the jitter of the commands' lateness errs by less
-MAX_LATENESS = 0.1  # s: a command that comes later than this mid-plan (the previous one
-#                     held on: an error in the square of the lateness) gives the plan up
 KEPT_ERROR = 0.5  # of the tolerance: a heading or lateral error below it gets no bracket step
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
@@ -346,10 +344,9 @@ class CarSteering:
     """Drives the car to a goal on measured states, one held command a control period: the
     plan's inputs at the period's midpoint (open loop within a plan: commands that come
     late by about the same time, as to a free-running simulator, follow the same path
-    later, its steps starting and ending at rest; a command later than ``MAX_LATENESS``
-    while the car moves, its previous one held on meanwhile, gives the plan up). After a
-    plan's end it holds (0, 0) until two measurements in a row are equal (the car at rest:
-    every late command taken); then, within ``tolerance`` (position m, heading and steering rad) it has arrived, else
+    later, its steps starting and ending at rest). After a plan's end it holds (0, 0)
+    until two measurements in a row are equal (the car at rest: every late command taken,
+    however late); then, within ``tolerance`` (position m, heading and steering rad) it has arrived, else
     a correction is planned from the measured state (at most ``max_corrections``; each
     one is smaller: its excursions scale with the error, the held inputs' error is second
     order in the period, and errors within ``KEPT_ERROR`` of the tolerance get no bracket
@@ -360,8 +357,7 @@ class CarSteering:
         self.limits, self.period = limits, period
         self.tolerance, self.max_corrections = tuple(tolerance), max_corrections
         self.status, self.reason, self.goal, self.plan = Status.IDLE, '', None, None
-        self.corrections = self.plans_made = self.given_up = 0
-        self._commanded = (-math.inf, (0.0, 0.0))  # (time, command) of the newest command
+        self.corrections = self.plans_made = 0
 
     def set_goal(self, goal, time: float, state) -> None:
         """Plan from the measured ``state`` (x, y, θ, φ) at ``time``; PlanRefused says why not."""
@@ -388,20 +384,13 @@ class CarSteering:
         """(v, ω) to hold over [time, time + period) from the state measured at ``time``."""
         if self.status is not Status.MOVING:
             return 0.0, 0.0
-        # the previous command held this much longer (not judged for a plan's first one:
-        # held from rest, planned while (0, 0) was held)
-        late = time - self._commanded[0] - self.period if self._commanded[0] > self.start \
-            and self._commanded[1] != (0.0, 0.0) else 0.0
-        if self.ended_at is None and late > MAX_LATENESS:
-            self.given_up += 1
-        if self.ended_at is None and (
-                late > MAX_LATENESS or time - self.start >= self.plan.duration - 1e-9 * self.period):
-            self.ended_at = ()  # the plan over, or given up: (0, 0) until the car is at rest
+        if self.ended_at is None and time - self.start >= self.plan.duration - 1e-9 * self.period:
+            self.ended_at = ()  # the plan over: (0, 0) until the car is at rest
         if self.ended_at is not None:
             state = tuple(float(v) for v in state[:4])
             if state != self.ended_at:  # not yet at rest
                 self.ended_at = state
-                return self._hold(time, (0.0, 0.0))
+                return 0.0, 0.0
             position, heading, steering = self.errors(state)
             if position <= self.tolerance[0] and max(heading, steering) <= self.tolerance[1]:
                 self.status = Status.ARRIVED
@@ -416,8 +405,4 @@ class CarSteering:
                 self._plan(time, state)
             except PlanRefused:
                 return 0.0, 0.0
-        return self._hold(time, self.plan.inputs(time - self.start + 0.5 * self.period))
-
-    def _hold(self, time: float, command) -> tuple[float, float]:
-        self._commanded = (time, (float(command[0]), float(command[1])))
-        return self._commanded[1]
+        return self.plan.inputs(time - self.start + 0.5 * self.period)

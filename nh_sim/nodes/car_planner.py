@@ -227,7 +227,6 @@ class CarPlanner:
             'final_heading_error': f'{errors[1]:.6e}',
             'final_steering_error': f'{errors[2]:.6e}',
             'corrections': str(steering.corrections if steering else 0),
-            'plans_given_up': str(steering.given_up if steering else 0),
             'rejected_goals': str(self._rejected_goals),
             'ignored_odom': str(self._ignored_odom),
             'callback_exceptions': str(self._node.callback_exception_count),
