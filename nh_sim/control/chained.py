@@ -30,8 +30,11 @@ b/ω = Δx3/(πE), the amplitude of x2, and step 3 b/(2ω) = 2Δx4/(πE²): a lo
 excursion steers less. The path of each step does not depend on its duration; the
 steering rate and the speed scale as 1/duration. So :func:`plan_car` takes the shortest
 excursions whose steering angle stays within the limit (and the heading within the
-chart, |θ| ≤ ``CHART_HEADING``), then stretches each step's time until the steering rate
-and the speed are within theirs, or refuses the goal with the reason.
+chart, |θ| ≤ ``CHART_HEADING``), but none shorter than the balanced one (E / l equal to
+l b/ω, resp. l b/(2ω): E = l √(|Δx3|/π), E = l (2|Δx4|/(π l))^(1/3)), so that a small
+change moves the car and its steering by small amounts; then it stretches each step's
+time until the steering rate and the speed are within theirs (and to ``MIN_LINE_TIME``,
+``MIN_BRACKET_TIME`` at least), or refuses the goal with the reason.
 """
 
 from __future__ import annotations
@@ -49,9 +52,9 @@ EXCURSION_GROWTH, EXCURSION_TRIES = 1.1, 80  # the excursions E tried: E_0 × 1.
 SAMPLES = 200  # points of a step at which the limits are checked
 RATE_MARGIN = 1.02  # the durations leave 2 % to the steering-rate and speed limits
 NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step; an angle's rounding
-MIN_LINE_TIME = 1.0
-MIN_BRACKET_TIME = 2.0  # s: a bracket step lasts at least this: a small one steers slowly,
-#                          and the jitter of the commands' lateness errs by less
+MIN_LINE_TIME, MIN_BRACKET_TIME = 1.0, 2.0  # s: a straight step and a bracket step last at
+#   least this: a small one steers slowly, and the jitter of the commands' lateness errs
+#   by less (its error in a step of T s falls as T^-1.5)
 KEPT_ERROR = 0.5  # of the tolerance: a heading or lateral error below it gets no bracket step
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
