@@ -292,11 +292,12 @@ def plan_car(start, goal, limits: Limits, period: float | None = None,
     """Murray–Sastry steering of the car from ``start`` (x, y, θ, φ) to the pose ``goal``
     (x, y, θ) with the steering straight, within ``limits``; :class:`PlanRefused` says why
     a goal cannot be reached. With a control ``period`` (s) every step lasts a whole
-    number of periods, at least ``MIN_PERIODS`` (a bracket step ``MIN_BRACKET_TIME``;
-    stretched: slower, the same path), so that inputs held over each period from its
-    midpoint follow the plan to second order. A tan(heading) and a lateral offset (m)
-    already ``within`` (the pair) need no bracket step (a correction then only straightens the steering and
-    drives straight: first-order steps, whose errors are as small as the change)."""
+    number of periods, at least ``MIN_PERIODS`` and ``MIN_LINE_TIME`` (a bracket step
+    ``MIN_BRACKET_TIME``; stretched: slower, the same path), so that inputs held over each
+    period from its midpoint follow the plan to second order. A tan(heading) and a lateral
+    offset (m) already ``within`` (the pair) need no bracket step (a correction then only
+    straightens the steering and drives straight: first-order steps, whose errors are as
+    small as the change)."""
     relative = pose_in_frame(goal, start[:3])
     relative[2] = wrap(relative[2])
     if not abs(relative[2]) < CHART_HEADING:
@@ -329,9 +330,10 @@ def plan_car(start, goal, limits: Limits, period: float | None = None,
                                     max(0.8 * shortest(z[index]), balanced(z[index])))
             steps.append(step)
     if period is not None:
-        steps = [step.stretched(math.ceil(max(step.duration / period, MIN_PERIODS,
-                                              (MIN_BRACKET_TIME if step.level else MIN_LINE_TIME) / period)
-                                          - 1e-9) * period / step.duration) for step in steps]
+        shortest = lambda step: max(step.duration / period, MIN_PERIODS,  # noqa: E731
+                                    (MIN_BRACKET_TIME if step.level else MIN_LINE_TIME) / period)
+        steps = [step.stretched(math.ceil(shortest(step) - 1e-9) * period / step.duration)
+                 for step in steps]
     return CarPlan(goal, to_chained([*relative, start[3]], limits.wheelbase), steps,
                    limits.wheelbase)
 
@@ -349,11 +351,11 @@ class CarSteering:
     late by about the same time, as to a free-running simulator, follow the same path
     later, its steps starting and ending at rest). After a plan's end it holds (0, 0)
     until two measurements in a row are equal (the car at rest: every late command taken,
-    however late); then, within ``tolerance`` (position m, heading and steering rad) it has arrived, else
-    a correction is planned from the measured state (at most ``max_corrections``; each
-    one is smaller: its excursions scale with the error, the held inputs' error is second
-    order in the period, and errors within ``KEPT_ERROR`` of the tolerance get no bracket
-    step)."""
+    however late); then, within ``tolerance`` (position m, heading and steering rad) it
+    has arrived, else a correction is planned from the measured state (at most
+    ``max_corrections``; each one is smaller: its excursions scale with the error, the held
+    inputs' error is second order in the period, and errors within ``KEPT_ERROR`` of the
+    tolerance get no bracket step)."""
 
     def __init__(self, limits: Limits, period: float, tolerance=(1e-3, 1e-3),
                  max_corrections: int = 6) -> None:
