@@ -1,5 +1,5 @@
 """car_sim and trailer_sim over real topics, started as a user starts them (console script,
-shipped config): car_sim in lock-step, driven by cmd_vel (v, yaw rate r) as
+shipped config): car_sim paused and stepped (~/step), driven by cmd_vel (v, yaw rate r) as
 ros2_controllers' steering controllers read it, runs its rear axle on the circle of radius
 v / r; a yaw rate past the steering limit is clipped and /diagnostics counts it under its
 limit. trailer_sim publishes every trailer's pose and hitch angle."""
@@ -17,14 +17,16 @@ from nh_sim.models.car import Car
 from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
 
 NS = '/test_car_sim'
+NODE = f'{NS}/car_sim'
+TOPICS = [f'{NS}/odom', f'{NS}/joint_states']
 TRAILERS_NS = '/test_trailer_sim'
-PERIOD = 0.02  # s: the shipped publish_rate's period
 
 
 @pytest.fixture(scope='module')
 def car_sim():
+    """Paused, a command held until the next (no timeout: the steps are not real time)."""
     sim = NodeProcess('car_sim', '--params-file', str(REPO / 'config/car_sim.yaml'), '-r',
-                      f'__ns:={NS}', '-p', 'lockstep:=true', '-p', 'real_time_factor:=0.0')
+                      f'__ns:={NS}', '-p', 'paused:=true', '-p', 'cmd_vel_timeout:=0.0')
     yield sim
     assert sim.stop() == 0, sim.output()
 
@@ -35,26 +37,27 @@ def twist(v, r):
     return msg
 
 
-def drive(probe, pub, odom, msg, periods):
-    """One command a period (lock-step): ``periods`` publish periods of ``msg``."""
-    latest = lambda: max(stamp_seconds(m) for m in odom)  # noqa: E731
-    start = latest()
-    for k in range(1, periods + 1):
-        pub.publish(msg)
-        probe.wait_for(lambda: latest() >= start + PERIOD * k - 1e-9, 10.0, f'period {k}')
+def drive(probe, pub, msg, periods):
+    """Send ``msg`` to the paused car, ~/step it until its odometry has the commanded speed
+    (the command taken: each test's speed is its own), then ``periods`` publish periods:
+    the (odom, joint_states) of each."""
+    pub.publish(msg)
+    probe.wait_for(lambda: probe.step(NODE, TOPICS)[TOPICS[0]].twist.twist.linear.x
+                   == msg.linear.x, 30.0, f'{msg.linear.x} m/s taken')
+    return [tuple(probe.step(NODE, TOPICS).values()) for _ in range(periods)]
 
 
 def test_cmd_vel_drives_the_rear_axle_on_the_circle_of_radius_v_over_r(car_sim, probe):
     v, r = 0.4, 0.8
-    odom = probe.listen(Odometry, f'{NS}/odom')
-    joints = probe.listen(JointState, f'{NS}/joint_states')
+    odom = probe.listen(Odometry, TOPICS[0])
+    probe.listen(JointState, TOPICS[1])
     pub = probe.publisher(Twist, f'{NS}/cmd_vel', timeout=30.0)
-    probe.wait_for(lambda: odom, 15.0, 'the waiting car')
-    drive(probe, pub, odom, twist(v, r), 50)  # 1 s: the steering servo settles (20 τ)
-    settled = stamp_seconds(odom[-1])
-    drive(probe, pub, odom, twist(v, r), 100)
-    points = np.array([(m.pose.pose.position.x, m.pose.pose.position.y) for m in odom
-                       if stamp_seconds(m) >= settled])
+    probe.wait_for(lambda: odom, 15.0, 'the paused car')
+    # 1 s: the steering servo settles (20 τ); then 2 s on the circle
+    stepped = drive(probe, pub, twist(v, r), 150)[50:]
+    odom, joints = [m for m, _ in stepped], [j for _, j in stepped]
+    assert stamp_seconds(odom[-1]) - stamp_seconds(odom[0]) == pytest.approx(99 * 0.02)
+    points = np.array([(m.pose.pose.position.x, m.pose.pose.position.y) for m in odom])
     a, b, c = points[0], points[len(points) // 2], points[-1]
     centre = np.linalg.solve(2 * np.array([b - a, c - a]), [b @ b - a @ a, c @ c - a @ a])
     radii = np.hypot(*(points - centre).T)
@@ -68,15 +71,16 @@ def test_cmd_vel_drives_the_rear_axle_on_the_circle_of_radius_v_over_r(car_sim, 
 
 def test_a_yaw_rate_past_the_steering_limit_is_clipped_and_counted(car_sim, probe):
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
-    odom = probe.listen(Odometry, f'{NS}/odom')
+    odom = probe.listen(Odometry, TOPICS[0])
+    probe.listen(JointState, TOPICS[1])
     pub = probe.publisher(Twist, f'{NS}/cmd_vel', timeout=30.0)
-    probe.wait_for(lambda: odom, 15.0, 'the waiting car')
-    drive(probe, pub, odom, twist(0.4, 10.0), 60)
-    limit = 0.4 * math.tan(Car().max_steering_angle) / Car().wheelbase
-    assert odom[-1].twist.twist.angular.z == pytest.approx(limit, rel=1e-6)
-    counted = lambda: (diagnostics_of(diagnostics, f'{NS}/car_sim') or {}).get(  # noqa: E731
+    probe.wait_for(lambda: odom, 15.0, 'the paused car')
+    last, _ = drive(probe, pub, twist(0.5, 10.0), 60)[-1]
+    limit = 0.5 * math.tan(Car().max_steering_angle) / Car().wheelbase
+    assert last.twist.twist.angular.z == pytest.approx(limit, rel=1e-6)
+    counted = lambda: (diagnostics_of(diagnostics, NODE) or {}).get(  # noqa: E731
         'clipped_cmd_vel_max_steering_angle')
-    probe.wait_for(lambda: counted() and int(counted()) >= 60, 15.0, 'the clipped count')
+    probe.wait_for(lambda: counted() and int(counted()) >= 1, 15.0, 'the clipped count')
 
 
 def test_trailer_sim_publishes_every_trailer_pose_and_hitch(probe):
