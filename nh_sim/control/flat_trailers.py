@@ -1,0 +1,209 @@
+"""Planning for the car with N on-axle trailers by flatness (Fliess, Lévine, Martin &
+Rouchon, "Flatness and defect of non-linear systems", Int. J. Control 61(6), 1995, §4.3;
+the same chain as :mod:`nh_sim.models.trailer`).
+
+The last trailer's axle midpoint p_N is a flat output: along any curve p_N(τ) the whole
+configuration follows from its derivatives. Its axle cannot slip, so its heading θ_N is
+the direction of p_N' (its opposite in reverse); the axle before is at
+p_{N−1} = p_N + d (cos θ_N, sin θ_N) (on-axle hitching, d the hitch-to-axle length), its
+heading the direction of p_{N−1}', and so on up to the car's rear axle p_0 and heading
+θ_0; the steering angle is tan φ = ± l κ_0, κ_0 = (p_0' × p_0'') / |p_0'|³ the signed
+curvature of p_0's path (θ_0' = (v / l) tan φ), and the hitch angles β_i = θ_{i−1} − θ_i.
+Every derivative is carried exactly as truncated Taylor series in τ (:class:`Jet`): each
+level of the chain takes one more derivative, so p_N is needed to order N + 3 for φ and
+its rate.
+
+A plan goes from a straight start (every hitch and the steering at 0) to the goal pose of
+the car with every hitch and the steering straight: p_N(τ), τ ∈ [0, 1], is the
+polynomial of degree 2N + 7 with the start's and the goal's p_N, tangents λ (cos θ_N,
+sin θ_N) (−λ in reverse: the gear is the side the goal lies on), and its derivatives
+2 … N + 3 zero at both ends (straight there to that order, so every body is aligned and
+φ = 0). λ grows (``GROWTH``) from half the distance until the steering angle and every hitch
+angle stay within their limits (``HITCH_MARGIN`` short of the jack-knife), or the goal is
+refused with the reason. The path is run on the clock τ(s) = s/T − sin(2πs/T)/(2π)
+(starting and ending at rest, as :class:`nh_sim.control.chained.Step`), T the shortest
+whole number of control periods within the speed and steering-rate limits.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.polynomial import polynomial as P
+
+from nh_sim.control.chained import PlanRefused
+from nh_sim.control.steering import pose_from_frame, pose_in_frame
+
+STRAIGHT = 1e-9       # rad: a start's hitch and steering angles within this are straight
+HITCH_MARGIN = 0.9    # of max_hitch_angle: the plan's hitch angles stay below
+GROWTH, TRIES = 1.15, 20  # the tangent lengths tried: λ_0 × 1.15^k, λ_0 half the
+#                           distance (up to 8 distances: longer ones loop)
+SAMPLES = 400         # points of τ at which the limits are checked
+RATE_MARGIN = 1.02    # the duration leaves 2 % to the speed and steering-rate limits
+
+
+class Jet:
+    """Truncated Taylor series: ``c[k]`` the k-th coefficient (shape (K + 1, …), the rest
+    of the shape one series per sample)."""
+
+    def __init__(self, c) -> None:
+        self.c = np.asarray(c, dtype=float)
+
+    def __add__(self, other):
+        if not isinstance(other, Jet):
+            return Jet(self.c + other)
+        n = min(len(self.c), len(other.c))
+        return Jet(self.c[:n] + other.c[:n])
+
+    def __mul__(self, other):
+        if not isinstance(other, Jet):
+            return Jet(self.c * other)
+        n = min(len(self.c), len(other.c))
+        return Jet([sum(self.c[j] * other.c[k - j] for j in range(k + 1)) for k in range(n)])
+
+    def derivative(self):
+        """d/dτ: one order fewer."""
+        orders = np.arange(1, len(self.c)).reshape((-1,) + (1,) * (self.c.ndim - 1))
+        return Jet(self.c[1:] * orders)
+
+    def power(self, exponent: float):
+        """self^exponent for a series with a nonzero constant term (the J. C. P. Miller
+        recurrence: a_0 b_k = Σ_{j=1..k} (exponent j − (k − j)) / k · a_j b_{k−j})."""
+        a, b = self.c, np.zeros_like(self.c)
+        b[0] = a[0] ** exponent
+        for k in range(1, len(a)):
+            b[k] = sum((exponent * j - (k - j)) * a[j] * b[k - j] for j in range(1, k + 1)) \
+                / (k * a[0])
+        return Jet(b)
+
+
+def unit(vx: Jet, vy: Jet):
+    """(vx, vy) / |(vx, vy)| as jets."""
+    inverse = (vx * vx + vy * vy).power(-0.5)
+    return vx * inverse, vy * inverse
+
+
+def hermite(start, start_tangent, end, end_tangent, flat_order: int):
+    """The coefficients (2, D + 1) of the polynomial p(τ) with p(0), p'(0), p(1), p'(1)
+    given and derivatives 2 … ``flat_order`` zero at both ends (degree 2 flat_order + 1)."""
+    degree = 2 * flat_order + 1
+    rows, values = [], []
+    for tau, value, tangent in ((0.0, start, start_tangent), (1.0, end, end_tangent)):
+        for k in range(flat_order + 1):
+            rows.append([math.perm(j, k) * tau ** (j - k) if j >= k else 0.0
+                         for j in range(degree + 1)])
+            values.append(value if k == 0 else tangent if k == 1 else (0.0, 0.0))
+    return np.linalg.solve(np.array(rows), np.array(values, dtype=float)).T
+
+
+class TrailerPlan:
+    """A flat path of the last trailer's axle in the goal's frame, run on the clock over
+    ``duration``; evaluated in the outer (odometry) frame."""
+
+    def __init__(self, goal, coefficients, gear: int, trailers: int, trailer_length: float,
+                 wheelbase: float, duration: float = 1.0) -> None:
+        self.goal = tuple(float(v) for v in goal)
+        self.coefficients, self.gear = coefficients, gear
+        self.trailers, self.d, self.wheelbase = trailers, trailer_length, wheelbase
+        self.duration = duration
+
+    def retimed(self, duration: float) -> 'TrailerPlan':
+        return TrailerPlan(self.goal, self.coefficients, self.gear, self.trailers, self.d,
+                           self.wheelbase, duration)
+
+    def along(self, tau):
+        """At the path parameter(s) τ: the car's (x, y, θ, φ), the hitch angles (N, …),
+        |p_0'| and dφ/dτ, all in the goal's frame."""
+        tau = np.atleast_1d(np.asarray(tau, dtype=float))
+        order = self.trailers + 3
+        jets = []
+        for c in self.coefficients:  # p_N's Taylor coefficients p^(k)(τ) / k!
+            derivatives, ck = [], c
+            for k in range(order + 1):
+                derivatives.append(P.polyval(tau, ck) / math.factorial(k))
+                ck = P.polyder(ck)
+            jets.append(Jet(derivatives))
+        px, py = jets
+        headings = []  # (cos θ_i, sin θ_i) values, i = N … 0
+        for _ in range(self.trailers):
+            ex, ey = unit(px.derivative(), py.derivative())
+            ex, ey = ex * self.gear, ey * self.gear
+            headings.append((ex.c[0], ey.c[0]))
+            px, py = px + ex * self.d, py + ey * self.d
+        dx, dy = px.derivative(), py.derivative()
+        speed = (dx * dx + dy * dy).power(0.5)
+        curvature = (dx * dy.derivative() + dy * dx.derivative() * -1.0) * speed.power(-3.0)
+        tangent = self.gear * np.array([dx.c[0], dy.c[0]]) / speed.c[0]
+        headings.append(tuple(tangent))
+        lk = self.gear * self.wheelbase * curvature.c[0]
+        phi = np.arctan(lk)
+        phi_rate = self.gear * self.wheelbase * curvature.c[1] / (1.0 + lk**2)
+        theta = np.arctan2(tangent[1], tangent[0])
+        cars = np.array([px.c[0], py.c[0], theta, phi])
+        (cx, sx), hitches = headings[-1], []
+        for ex, ey in reversed(headings[:-1]):  # θ_{i−1} − θ_i, i = 1 … N
+            hitches.append(np.arctan2(ex * sx - ey * cx, ex * cx + ey * sx))
+            cx, sx = ex, ey
+        return cars, np.array(hitches).reshape(self.trailers, len(tau)), speed.c[0], phi_rate
+
+    def clock(self, t):
+        """(τ, dτ/dt) at the time(s) t since the plan's start."""
+        s = np.clip(np.asarray(t, dtype=float) / self.duration, 0.0, 1.0)
+        return s - np.sin(2 * math.pi * s) / (2 * math.pi), \
+            (1 - np.cos(2 * math.pi * s)) / self.duration
+
+    def inputs(self, t: float) -> tuple[float, float]:
+        """The car's (v, ω) at t (0 after the end)."""
+        if t >= self.duration:
+            return 0.0, 0.0
+        tau, rate = self.clock(t)
+        _, _, speed, phi_rate = self.along(tau)
+        return float(self.gear * speed[0] * rate), float(phi_rate[0] * rate)
+
+    def state(self, t: float):
+        """The car's (x, y, θ, φ) in the outer frame and the hitch angles at t."""
+        tau, _ = self.clock(t)
+        car, hitches, _, _ = self.along(tau)
+        return np.array([*pose_from_frame(self.goal, car[:3, 0]), car[3, 0]]), hitches[:, 0]
+
+
+def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, limits,
+                  max_hitch_angle: float, period: float | None = None) -> TrailerPlan:
+    """The car with ``trailers`` trailers from ``start`` (x, y, θ, φ) with ``hitches``
+    straight to the car's pose ``goal`` (x, y, θ) with every hitch and the steering
+    straight, within ``limits`` (:class:`nh_sim.control.chained.Limits`) and
+    ``HITCH_MARGIN`` × ``max_hitch_angle``; :class:`PlanRefused` says why not."""
+    bent = [abs(a) for a in (start[3], *hitches)]
+    if max(bent, default=0.0) > STRAIGHT:
+        raise PlanRefused(f'the start is not straight (steering and hitch angles up to '
+                          f'{max(bent):.3g} rad): flat plans start from a straight train')
+    d, n = trailer_length, trailers
+    relative = pose_in_frame(goal, start[:3])  # the car's start in the goal's frame
+    theta = relative[2]
+    begin = np.array([relative[0] - n * d * math.cos(theta),
+                      relative[1] - n * d * math.sin(theta)])
+    end = np.array([-n * d, 0.0])
+    heading_start, heading_end = np.array([math.cos(theta), math.sin(theta)]), np.array([1.0, 0])
+    gear = 1 if (end - begin) @ (heading_start + heading_end) >= 0 else -1
+    shortest = 0.5 * max(float(np.hypot(*(end - begin))), limits.wheelbase)
+    taus = np.linspace(0.0, 1.0, SAMPLES)
+    for k in range(TRIES):
+        tangent = gear * shortest * GROWTH**k
+        coefficients = hermite(begin, tangent * heading_start, end, tangent * heading_end,
+                               n + 3)
+        plan = TrailerPlan(goal, coefficients, gear, n, d, limits.wheelbase)
+        cars, bends, speed, phi_rate = plan.along(taus)
+        if np.max(np.abs(cars[3])) <= limits.max_steering_angle and (
+                not n or np.max(np.abs(bends)) <= HITCH_MARGIN * max_hitch_angle):
+            break
+    else:
+        raise PlanRefused(f'no path up to a tangent of {abs(tangent):.3g} m keeps the steering '
+                          f'within {limits.max_steering_angle} rad and the hitches within '
+                          f'{HITCH_MARGIN * max_hitch_angle:.3g} rad')
+    # dτ/dt peaks at 2/T: the shortest T within the speed and steering-rate limits
+    duration = RATE_MARGIN * 2 * max(np.max(speed) / limits.max_speed,
+                                     np.max(np.abs(phi_rate)) / limits.max_steering_rate)
+    if period is not None:
+        duration = math.ceil(duration / period - 1e-9) * period
+    return plan.retimed(duration)
