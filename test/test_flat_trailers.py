@@ -78,7 +78,7 @@ def test_plans_reach_the_goal_with_every_hitch_straight(trailers, goals):
         growth = REVERSE_GROWTH if plan.gear < 0 else 1.0
         assert final == pytest.approx([*goal, 0.0] + [0.0] * trailers, abs=1e-8 * growth)
         for t, state, bends in zip(times, states, hitches):
-            car, planned = plan.state(t)
+            car, planned = plan.state(t), plan.hitches(t)
             off = max(np.max(np.abs(state[:4] - car)), np.max(np.abs(bends - planned),
                                                               initial=0.0))
             worst = max(worst, off / growth)
@@ -105,7 +105,7 @@ def test_plans_are_se2_invariant():
 
 
 def test_goals_the_plans_cannot_reach_are_refused_with_the_reason():
-    with pytest.raises(PlanRefused, match='not straight'):
+    with pytest.raises(PlanRefused, match='not straight'):  # a correction's start: 1e-3
         plan_trailers((0.0, 0.0, 0.0, 0.1), (0.0, 0.0), (2.0, 0.0, 0.0), 2, D, LIMITS, MAX_HITCH)
     with pytest.raises(PlanRefused, match='not straight'):
         plan_trailers((0.0, 0.0, 0.0, 0.0), (0.0, 0.2), (2.0, 0.0, 0.0), 2, D, LIMITS, MAX_HITCH)

@@ -369,10 +369,14 @@ class CarSteering:
         self.goal, self.corrections = tuple(float(v) for v in goal), 0
         self._plan(time, state)
 
+    def _make_plan(self, state):
+        """The plan from the measured ``state`` to the goal (PlanRefused: why not)."""
+        return plan_car(state, self.goal, self.limits, self.period,
+                        (KEPT_ERROR * self.tolerance[1], KEPT_ERROR * self.tolerance[0]))
+
     def _plan(self, time: float, state) -> None:
         try:
-            self.plan = plan_car(state, self.goal, self.limits, self.period,
-                                 (KEPT_ERROR * self.tolerance[1], KEPT_ERROR * self.tolerance[0]))
+            self.plan = self._make_plan(state)
         except PlanRefused as refusal:
             self.status, self.reason, self.plan = Status.FAILED, str(refusal), None
             raise
@@ -392,7 +396,7 @@ class CarSteering:
         if self.ended_at is None and time - self.start >= self.plan.duration - 1e-9 * self.period:
             self.ended_at = ()  # the plan over: (0, 0) until the car is at rest
         if self.ended_at is not None:
-            state = tuple(float(v) for v in state[:4])
+            state = tuple(float(v) for v in state)
             if state != self.ended_at:  # not yet at rest
                 self.ended_at = state
                 return 0.0, 0.0

@@ -22,7 +22,9 @@ sin θ_N) (−λ in reverse: the gear is the side the goal lies on), and its der
 angle stay within their limits (``HITCH_MARGIN`` short of the jack-knife), or the goal is
 refused with the reason. The path is run on the clock τ(s) = s/T − sin(2πs/T)/(2π)
 (starting and ending at rest, as :class:`nh_sim.control.chained.Step`), T the shortest
-whole number of control periods within the speed and steering-rate limits.
+whole number of control periods within the speed and steering-rate limits. A start
+taken as straight (within ``STRAIGHT``) keeps its hitch angles (forward, they decay);
+its steering angle is taken out along the plan (ω less φ_0 dτ/dt).
 """
 
 from __future__ import annotations
@@ -32,10 +34,11 @@ import math
 import numpy as np
 from numpy.polynomial import polynomial as P
 
-from nh_sim.control.chained import PlanRefused
+from nh_sim.control.chained import CarSteering, PlanRefused
 from nh_sim.control.steering import pose_from_frame, pose_in_frame
 
-STRAIGHT = 1e-9       # rad: a start's hitch and steering angles within this are straight
+STRAIGHT = 1e-3       # rad: a start's hitch and steering angles within this are taken as
+#                       straight (a correction's start: the bend is carried to the end)
 HITCH_MARGIN = 0.9    # of max_hitch_angle: the plan's hitch angles stay below
 GROWTH, TRIES = 1.15, 20  # the tangent lengths tried: λ_0 × 1.15^k, λ_0 half the
 #                           distance (up to 8 distances: longer ones loop)
@@ -102,15 +105,15 @@ class TrailerPlan:
     ``duration``; evaluated in the outer (odometry) frame."""
 
     def __init__(self, goal, coefficients, gear: int, trailers: int, trailer_length: float,
-                 wheelbase: float, duration: float = 1.0) -> None:
+                 wheelbase: float, duration: float = 1.0, steering: float = 0.0) -> None:
         self.goal = tuple(float(v) for v in goal)
         self.coefficients, self.gear = coefficients, gear
         self.trailers, self.d, self.wheelbase = trailers, trailer_length, wheelbase
-        self.duration = duration
+        self.duration, self.steering = duration, steering  # the start's steering, taken out
 
-    def retimed(self, duration: float) -> 'TrailerPlan':
+    def retimed(self, duration: float, steering: float) -> 'TrailerPlan':
         return TrailerPlan(self.goal, self.coefficients, self.gear, self.trailers, self.d,
-                           self.wheelbase, duration)
+                           self.wheelbase, duration, steering)
 
     def along(self, tau):
         """At the path parameter(s) τ: the car's (x, y, θ, φ), the hitch angles (N, …),
@@ -159,13 +162,18 @@ class TrailerPlan:
             return 0.0, 0.0
         tau, rate = self.clock(t)
         _, _, speed, phi_rate = self.along(tau)
-        return float(self.gear * speed[0] * rate), float(phi_rate[0] * rate)
+        return float(self.gear * speed[0] * rate), float((phi_rate[0] - self.steering) * rate)
 
     def state(self, t: float):
-        """The car's (x, y, θ, φ) in the outer frame and the hitch angles at t."""
-        tau, _ = self.clock(t)
-        car, hitches, _, _ = self.along(tau)
-        return np.array([*pose_from_frame(self.goal, car[:3, 0]), car[3, 0]]), hitches[:, 0]
+        """The car's (x, y, θ, φ) in the outer frame at t."""
+        tau = self.clock(t)[0]
+        car = self.along(tau)[0]
+        return np.array([*pose_from_frame(self.goal, car[:3, 0]),
+                         car[3, 0] + self.steering * (1 - tau)])
+
+    def hitches(self, t: float):
+        """The hitch angles β_1 … β_N at t."""
+        return self.along(self.clock(t)[0])[1][:, 0]
 
 
 def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, limits,
@@ -194,7 +202,7 @@ def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, li
                                n + 3)
         plan = TrailerPlan(goal, coefficients, gear, n, d, limits.wheelbase)
         cars, bends, speed, phi_rate = plan.along(taus)
-        if np.max(np.abs(cars[3])) <= limits.max_steering_angle and (
+        if np.max(np.abs(cars[3] + start[3] * (1 - taus))) <= limits.max_steering_angle and (
                 not n or np.max(np.abs(bends)) <= HITCH_MARGIN * max_hitch_angle):
             break
     else:
@@ -206,4 +214,25 @@ def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, li
                                      np.max(np.abs(phi_rate)) / limits.max_steering_rate)
     if period is not None:
         duration = math.ceil(duration / period - 1e-9) * period
-    return plan.retimed(duration)
+    return plan.retimed(duration, float(start[3]))
+
+
+class TrailerSteering(CarSteering):
+    """:class:`nh_sim.control.chained.CarSteering` (held commands, the end judged at rest,
+    corrections from the measured state) for the car with ``trailers`` trailers on flat
+    plans; the state is (x, y, θ, φ, β_1 … β_N) and the steering error the largest of
+    |φ| and every |β_i|."""
+
+    def __init__(self, limits, period: float, trailers: int, trailer_length: float,
+                 max_hitch_angle: float, tolerance=(1e-3, 1e-3), max_corrections: int = 6):
+        super().__init__(limits, period, tolerance, max_corrections)
+        self.trailers, self.trailer_length = trailers, trailer_length
+        self.max_hitch_angle = max_hitch_angle
+
+    def _make_plan(self, state):
+        return plan_trailers(state[:4], state[4:], self.goal, self.trailers,
+                             self.trailer_length, self.limits, self.max_hitch_angle, self.period)
+
+    def errors(self, state) -> tuple[float, float, float]:
+        position, heading, steering = super().errors(state)
+        return position, heading, max([steering, *(abs(b) for b in state[4:])])
