@@ -28,21 +28,23 @@ CONFIGURATIONS = [pytest.param((lockstep, planner_first),
 
 
 class Pair:
-    """car_sim and the planner in namespace ``ns``, one started after the other is up."""
+    """The simulator (``car_sim``, ``trailer_sim``) and the planner of its shipped configs
+    (config/planner_car.yaml, config/planner_trailer.yaml) in namespace ``ns``, one
+    started after the other is up."""
 
-    def __init__(self, probe, lockstep: bool, planner_first: bool) -> None:
-        self.probe, self.lockstep = probe, lockstep
-        self.ns = ns = f'/test_car_{"lockstep" if lockstep else "free"}_' \
+    def __init__(self, probe, lockstep: bool, planner_first: bool, vehicle: str = 'car') -> None:
+        self.probe, self.lockstep, self.simulator = probe, lockstep, f'{vehicle}_sim'
+        self.ns = ns = f'/test_{vehicle}_{"lockstep" if lockstep else "free"}_' \
                        f'{"planner" if planner_first else "sim"}_first'
         self.odom = probe.listen(Odometry, f'{ns}/odom')
         self.joints = probe.record(JointState, f'{ns}/joint_states')
         self.diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
         pacing = ('-p', 'lockstep:=true', '-p', 'real_time_factor:=0.0') if lockstep else ()
         start_sim = lambda: NodeProcess(  # noqa: E731
-            'car_sim', '--params-file', str(REPO / 'config/car_sim.yaml'), '-r', f'__ns:={ns}',
-            '-p', 'steering_input:=steering_rate', *pacing)
+            self.simulator, '--params-file', str(REPO / f'config/{self.simulator}.yaml'),
+            '-r', f'__ns:={ns}', '-p', 'steering_input:=steering_rate', *pacing)
         start_planner = lambda: NodeProcess(  # noqa: E731
-            'planner', '--params-file', str(REPO / 'config/planner_car.yaml'),
+            'planner', '--params-file', str(REPO / f'config/planner_{vehicle}.yaml'),
             '-r', f'__ns:={ns}')
         first, up = (start_planner, self.planner) if planner_first else (start_sim, self.sim)
         self.processes = [first()]
@@ -52,7 +54,8 @@ class Pair:
             # the goals once the planner has the simulator's car (its parameter services
             # can be found later than its odometry on a loaded machine)
             probe.wait_for(lambda: self.odom and self.planner().get('plant_source')
-                           == f'from {ns}/car_sim', 30.0, f'{ns}: the planner with the car')
+                           == f'from {ns}/{self.simulator}', 30.0,
+                           f'{ns}: the planner with the {vehicle}')
             self.goal_pub = probe.publisher(PoseStamped, f'{ns}/goal_pose')
         except BaseException:
             self.stop()
@@ -62,7 +65,7 @@ class Pair:
         return diagnostics_of(self.diagnostics, f'{self.ns}/planner: planner') or {}
 
     def sim(self) -> dict:
-        return diagnostics_of(self.diagnostics, f'{self.ns}/car_sim') or {}
+        return diagnostics_of(self.diagnostics, f'{self.ns}/{self.simulator}') or {}
 
     def drive_to(self, goal):
         """Send ``goal`` (x, y, θ); (the planner's answer, the car's state (x, y, θ, φ) at
@@ -86,7 +89,8 @@ class Pair:
         self.probe.wait_for(lambda: any(stamp_ns(j) == rest for j in self.joints), 10.0,
                             'the joint_states of the rest')
         odom = next(m for m in reversed(self.odom) if stamp_ns(m) == rest)
-        joints = next(j for j in reversed(self.joints) if stamp_ns(j) == rest)
+        joints = self.rest_joints = next(j for j in reversed(self.joints)
+                                         if stamp_ns(j) == rest)
         pose, q = odom.pose.pose.position, odom.pose.pose.orientation
         steering = dict(zip(joints.name, joints.position))['steering']
         return answer, (pose.x, pose.y, 2 * math.atan2(q.z, q.w), steering), \
@@ -132,13 +136,13 @@ def test_the_car_reaches_goal_poses_with_the_steering_straight(pair):
     """Two goals; free-running, the second at real_time_factor 4."""
     assert_reached(pair, (0.8, -0.4, 0.5), 'at rtf 1' if not pair.lockstep else 'lock-step')
     if not pair.lockstep:
-        pair.probe.set_parameters(f'{pair.ns}/car_sim', real_time_factor=4.0)
+        pair.probe.set_parameters(f'{pair.ns}/{pair.simulator}', real_time_factor=4.0)
     try:
         assert_reached(pair, (-0.3, 0.2, -0.3), 'at rtf 4' if not pair.lockstep else 'lock-step')
     finally:
         if not pair.lockstep:
-            pair.probe.set_parameters(f'{pair.ns}/car_sim', real_time_factor=1.0)
-    assert pair.planner()['plant_source'] == f'from {pair.ns}/car_sim'
+            pair.probe.set_parameters(f'{pair.ns}/{pair.simulator}', real_time_factor=1.0)
+    assert pair.planner()['plant_source'] == f'from {pair.ns}/{pair.simulator}'
 
 
 def test_parallel_parking_reaches_its_goal(pair):

@@ -1,6 +1,9 @@
 """The planner node's car (``plant: car``): Murray–Sastry steering through the chained
 form (:class:`nh_sim.control.chained.CarSteering`) of a ``car_sim`` started with
-``steering_input: steering_rate``.
+``steering_input: steering_rate``; and the car with N trailers (``plant: trailer``): flat
+plans (:class:`nh_sim.control.flat_trailers.TrailerSteering`) of a ``trailer_sim`` started
+so, N, ``trailer_length`` and ``max_hitch_angle`` read from it as well and the hitch
+angles measured on ``joint_states`` (``hitch_i``) with the steering.
 
 It measures the pose on ``odom`` and the steering angle on ``joint_states`` (the joint
 ``steering`` of the same stamp), plans in the goal's frame on ``goal_pose``, and answers
@@ -23,23 +26,31 @@ from nav_msgs.msg import Odometry, Path
 from sensor_msgs.msg import JointState
 
 from nh_sim.control.chained import CarSteering, Limits, PlanRefused, Status
+from nh_sim.control.flat_trailers import TrailerSteering
 from nh_sim.models.car import Car
+from nh_sim.models.trailer import TRAILERS, CarWithTrailers, hitch_names
 from nh_sim.nodes import msgs
 from nh_sim.nodes.goal_answers import GoalAnswers
-from nh_sim.nodes.parameters import declare, physical_specs
+from nh_sim.nodes.parameters import Spec, declare, physical_specs
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
 from nh_sim.nodes.planner_node import (DIAGNOSTICS_PERIOD, NEWEST, PLAN_POINTS, goal_problem,
                                        pose_problem, yaw_of)
 from nh_sim.nodes.sim_node import QOS
 
 CAR_PARAMETERS = ('wheelbase', 'max_steering_angle', 'max_steering_rate')
+TRAILER_PARAMETERS = CAR_PARAMETERS + ('trailer_length', 'max_hitch_angle', TRAILERS.name)
 STEERING_JOINT = 'steering'
 KEPT_STEERING = 100  # joint_states stamps kept to pair with odometry
+VEHICLES = {'car': (Car, CAR_PARAMETERS), 'trailer': (CarWithTrailers, TRAILER_PARAMETERS)}
 
 
-def car_specs():
-    """The planner's specs of the car: where its parameters come from, and its own."""
-    return plant_specs(Car) + [s for s in physical_specs(Car) if s.name in CAR_PARAMETERS]
+def car_specs(plant: str = 'car'):
+    """The planner's specs of the ``plant`` (car, trailer): where its parameters come
+    from, and its own."""
+    model, names = VEHICLES[plant]
+    size = [Spec(TRAILERS.name, TRAILERS.default, TRAILERS.description, TRAILERS.low,
+                 TRAILERS.high)] if plant == 'trailer' else []
+    return plant_specs(model) + [s for s in physical_specs(model) if s.name in names] + size
 
 
 class CarPlanner:
@@ -47,18 +58,19 @@ class CarPlanner:
 
     def __init__(self, node, values: dict) -> None:
         self._node = node
-        self._p = values | declare(node, car_specs())
+        self._p = values | declare(node, car_specs(values['plant']))
+        self._parameter_names = VEHICLES[values['plant']][1]
         self._steering = None
         self._state = 'idle'
         self._reason = ''
-        self._steer_angles = {}   # stamp (ns) -> steering angle, from joint_states
+        self._steer_angles = {}   # stamp (ns) -> {joint: angle}, from joint_states
         self._waiting = None      # (stamp ns, pose) of an odometry awaiting its steering
         self._latest = None       # (stamp s, (x, y, θ, φ)) of the newest measurement
         self._goal = None         # a goal awaiting a measurement or the car's parameters
         self._held, self._next_control = (0.0, 0.0), -math.inf
         self._rejected_goals = self._ignored_odom = 0
         self._goals = GoalAnswers()
-        self._plant = PlantParameters(node, CAR_PARAMETERS, self._p, self._p['plant_node'],
+        self._plant = PlantParameters(node, self._parameter_names, self._p, self._p['plant_node'],
                                       self._p['plant_source'], self._start_when_ready)
         self._cmd_pub = node.create_publisher(Twist, 'cmd_vel', QOS)
         self._plan_pub = node.create_publisher(Path, 'plan', QOS)
@@ -82,22 +94,32 @@ class CarPlanner:
         self._waiting = (msgs.stamp_ns(msg), (position.x, position.y, yaw))
         self._pair()
 
+    def _joints(self) -> tuple[str, ...]:
+        """The joints measured: the steering, and every hitch of the trailers known."""
+        if TRAILERS.name not in self._parameter_names:
+            return (STEERING_JOINT,)
+        return (STEERING_JOINT,) + hitch_names(int(self._plant.values[TRAILERS.name]))
+
     def _on_joints(self, msg: JointState) -> None:
-        if STEERING_JOINT in msg.name:
-            angle = msg.position[list(msg.name).index(STEERING_JOINT)]
-            if math.isfinite(angle):
-                self._steer_angles[msgs.stamp_ns(msg)] = float(angle)
-                while len(self._steer_angles) > KEPT_STEERING:
-                    del self._steer_angles[next(iter(self._steer_angles))]
-                self._pair()
+        angles = {name: float(angle) for name, angle in zip(msg.name, msg.position)
+                  if math.isfinite(angle)}
+        if STEERING_JOINT in angles:
+            self._steer_angles[msgs.stamp_ns(msg)] = angles
+            while len(self._steer_angles) > KEPT_STEERING:
+                del self._steer_angles[next(iter(self._steer_angles))]
+            self._pair()
 
     def _pair(self) -> None:
-        """The odometry waiting and the steering angle of its stamp: one measurement."""
+        """The odometry waiting and the joint angles of its stamp: one measurement."""
         if self._waiting is None or self._waiting[0] not in self._steer_angles:
             return
         stamp_ns, pose = self._waiting
+        angles = self._steer_angles[stamp_ns]
+        joints = self._joints()
+        if not all(name in angles for name in joints):
+            return
         self._waiting = None
-        self._measured(stamp_ns * 1e-9, (*pose, self._steer_angles[stamp_ns]))
+        self._measured(stamp_ns * 1e-9, (*pose, *(angles[name] for name in joints)))
 
     def _measured(self, stamp: float, state) -> None:
         """Answer a measurement once: a republished one (a simulator holding still repeats
@@ -167,10 +189,23 @@ class CarPlanner:
         return Limits(values['wheelbase'], values['max_steering_angle'],
                       values['max_steering_rate'], self._p['max_speed'])
 
+    def _steering_for(self):
+        """A new goal's steering, of the plant's values in force."""
+        limits, period = self._limits(), 1.0 / self._p['control_rate']
+        tolerance, corrections = tuple(self._p['goal_tolerance']), self._p['max_corrections']
+        if TRAILERS.name not in self._parameter_names:
+            return CarSteering(limits, period, tolerance, corrections)
+        values = self._plant.values
+        return TrailerSteering(limits, period, int(values[TRAILERS.name]),
+                               values['trailer_length'], values['max_hitch_angle'], tolerance,
+                               corrections)
+
     def _start(self, goal) -> None:
         stamp, state = self._latest
-        steering = CarSteering(self._limits(), 1.0 / self._p['control_rate'],
-                               tuple(self._p['goal_tolerance']), self._p['max_corrections'])
+        steering = self._steering_for()
+        if len(state) != 3 + len(self._joints()):  # measured before N was known
+            self._goal = goal
+            return
         try:
             steering.set_goal(goal, stamp, state)
         except PlanRefused as refusal:
@@ -221,7 +256,7 @@ class CarPlanner:
             math.nan,) * 3
         values = {
             'state': self._state,
-            'plant': 'car',
+            'plant': self._p['plant'],
             'reason': self._reason,
             'final_position_error': f'{errors[0]:.6e}',
             'final_heading_error': f'{errors[1]:.6e}',

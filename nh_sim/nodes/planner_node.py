@@ -76,8 +76,9 @@ SPECS = [
     Spec('plant', 'disk', 'effort actuation: the dynamic plant (disk_sim, sleigh_sim or '
          'heisenberg_sim, whose goal is the position (x, y, z)); its physical parameters '
          'follow, named as the simulator names them; car: car_sim with steering_input '
-         'steering_rate, steered through its chained form (nh_sim.nodes.car_planner)',
-         read_only=True, choices=tuple(tracking.PLANTS) + ('car',)),
+         'steering_rate, steered through its chained form (nh_sim.nodes.car_planner); '
+         'trailer: trailer_sim so started, on flat plans (nh_sim.control.flat_trailers)',
+         read_only=True, choices=tuple(tracking.PLANTS) + ('car', 'trailer')),
 ]
 SETTINGS = [f.name for f in dataclasses.fields(steering.Settings)]
 
@@ -132,7 +133,7 @@ class PlannerNode(GuardedNode):
     def __init__(self, node_name: str = 'planner', **kwargs) -> None:
         super().__init__(node_name, **kwargs)
         self._p = declare(self, SPECS)
-        if self._p['plant'] == 'car':  # chained-form steering of car_sim (its own module)
+        if self._p['plant'] in ('car', 'trailer'):  # car_sim, trailer_sim (their own module)
             from nh_sim.nodes.car_planner import CarPlanner
             self._car = CarPlanner(self, self._p)
             return
