@@ -3,11 +3,13 @@
 in lock-step, the planner or the simulator started first (test_car_planner's Pair): the
 car reaches goal poses with the steering and both hitches straight within 1 mm and
 1 mrad; on the way the steering angle and rate stay within their limits and every hitch
-angle below the jack-knife limit (trailer_sim faults there), and nothing is clipped."""
+angle below the jack-knife limit (trailer_sim faults there), and nothing is clipped; a
+goal without room for one gear is refused with the reason."""
 
 import math
 
 import pytest
+from rosutil import goal_msg, wait_answer
 from test_car_planner import DONE, TOLERANCE, Pair
 
 from nh_sim.models.trailer import SteeringRateCarWithTrailers
@@ -47,3 +49,16 @@ def test_two_trailers_reach_goals_with_every_hitch_straight(pair):
         assert peak_hitch < TRAILERS.max_hitch_angle
         assert not [key for key in pair.sim() if key.startswith('clipped_')], pair.sim()
     assert pair.planner()['plant'] == 'trailer'
+
+
+def test_a_goal_without_room_is_refused_with_the_reason(pair):
+    """0.5 m sideways at the same heading: no single-gear path keeps the steering and the
+    hitches within their limits (the car stays where it is)."""
+    x, y, heading = pair.pose()
+    msg = goal_msg(x - 0.5 * math.sin(heading), y + 0.5 * math.cos(heading), heading)
+    pair.goal_pub.publish(msg)
+    answer = wait_answer(pair.probe, pair.diagnostics, f'{pair.ns}/planner: planner', msg,
+                         DONE, 30.0, f'{pair.ns}: the answer to a goal without room')
+    assert answer['state'] == 'refused', answer
+    assert 'keeps the steering within 0.6 rad and the hitches within 1.08 rad' \
+        in answer['reason'], answer
