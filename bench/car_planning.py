@@ -1,5 +1,7 @@
-"""The car's planners side by side: Murray–Sastry sinusoids (nh_sim.control.chained)
-against OMPL's Reeds–Shepp shortest paths and its KPIECE1 control planner.
+"""The car's planners side by side: Murray–Sastry sinusoids (nh_sim.control.chained) and
+flat plans (nh_sim.control.flat_trailers with no trailer: the rear axle's path one
+polynomial, straight at both ends) against OMPL's Reeds–Shepp shortest paths and its
+KPIECE1 control planner.
 
 For ``--goals`` random goals from the origin (x, y in [−2, 2] m, heading in [−1, 1] rad,
 the steering straight at both ends) of car_sim's shipped car (wheelbase 0.3 m, steering
@@ -9,7 +11,9 @@ steering limit allows (l / tan φ_max: the shortest path of a car that may rever
 geometric optimum), the peak steering angle and steering rate. The sinusoids' plan is
 then driven in car_sim's own Simulation (the steering-rate car, RK4 at 1 ms) by
 CarSteering, one command held over each 20 ms period as the planner node holds it, to
-1 mm and 1 mrad: the final error and the corrections taken. Reeds–Shepp paths and the
+1 mm and 1 mrad: the final error and the corrections taken (the flat plans likewise by
+TrailerSteering; a goal they refuse, one gear having no room for it, is counted and left
+out of their columns). Reeds–Shepp paths and the
 control planner's piecewise-constant steering jump (an infinite steering rate), so no
 rate-limited car follows them exactly: their errors are their own (zero for
 Reeds–Shepp; KPIECE1's distance to the goal state in SE(2) within its time budget).
@@ -28,7 +32,8 @@ import time
 
 import numpy as np
 
-from nh_sim.control.chained import CarSteering, Limits, Status, plan_car
+from nh_sim.control.chained import CarSteering, Limits, PlanRefused, Status, plan_car
+from nh_sim.control.flat_trailers import TrailerSteering, plan_trailers
 from nh_sim.models.car import SteeringRateCar
 from nh_sim.simulation import Simulation
 
@@ -43,23 +48,43 @@ def goals(count: int, seed: int = 30):
     return [(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-1, 1)) for _ in range(count)]
 
 
-def sinusoids(goal):
-    """(planning time s, length, peak |φ|, peak |φ'|, final error m, corrections)."""
-    start = time.perf_counter()
-    plan = plan_car((0.0, 0.0, 0.0, 0.0), goal, LIMITS, PERIOD)
-    planning = time.perf_counter() - start
-    _, states, inputs = plan.samples()
+def driven(steering, goal):
+    """(final error m, corrections) of ``steering`` driving car_sim's Simulation to ``goal``."""
     x0 = np.zeros(len(CAR.state_names))
     sim = Simulation(CAR, 'kinematic', 1e-3, x0)
-    steering = CarSteering(LIMITS, PERIOD, TOLERANCE)
     steering.set_goal(goal, 0.0, x0[:4])
     while steering.status is Status.MOVING and sim.time < 300.0:
         sim.command = steering.command(sim.time, sim.state[:4])
         for _ in range(round(PERIOD / sim.dt)):
             sim.step()
     position, heading, _ = steering.errors(sim.state[:4])
+    return max(position, heading), steering.corrections
+
+
+def sinusoids(goal):
+    """(planning time s, length, peak |φ|, peak |φ'|, final error m, corrections)."""
+    start = time.perf_counter()
+    plan = plan_car((0.0, 0.0, 0.0, 0.0), goal, LIMITS, PERIOD)
+    planning = time.perf_counter() - start
+    _, states, inputs = plan.samples()
     return (planning, plan.length(), np.max(np.abs(states[:, 3])),
-            np.max(np.abs(inputs[:, 1])), max(position, heading), steering.corrections)
+            np.max(np.abs(inputs[:, 1])), *driven(CarSteering(LIMITS, PERIOD, TOLERANCE), goal))
+
+
+def flat(goal):
+    """The same of a flat plan, or None where it is refused."""
+    start = time.perf_counter()
+    try:
+        plan = plan_trailers((0.0, 0.0, 0.0, 0.0), (), goal, 0, 1.0, LIMITS, 1.0, PERIOD)
+    except PlanRefused:
+        return None
+    planning = time.perf_counter() - start
+    times = np.linspace(0.0, plan.duration, 2000)
+    inputs = np.array([plan.inputs(t) for t in times])
+    steer = max(abs(plan.state(t)[3]) for t in times[::10])
+    return (planning, float(np.trapezoid(np.abs(inputs[:, 0]), times)), steer,
+            np.max(np.abs(inputs[:, 1])),
+            *driven(TrailerSteering(LIMITS, PERIOD, 0, 1.0, 1.0, TOLERANCE), goal))
 
 
 class Ompl:
@@ -151,11 +176,19 @@ def main() -> None:
                         help="KPIECE1's time budget per goal (s)")
     args = parser.parse_args()
     ompl = Ompl(args.control_time)
-    rows = {'sinusoids': [], 'reeds_shepp': [], 'kpiece1': []}
+    rows = {'sinusoids': [], 'flat': [], 'reeds_shepp': [], 'kpiece1': []}
+    flat_refused, both = 0, []  # both: the sinusoids' length ratio where flat plans exist
     for goal in goals(args.goals):
         rs_time, rs_length = ompl.reeds_shepp_length(goal)
-        planning, length, steer, rate, error, corrections = sinusoids(goal)
-        rows['sinusoids'].append((planning, length / rs_length, steer, rate, error, corrections))
+        for name, planner in (('sinusoids', sinusoids), ('flat', flat)):
+            found = planner(goal)
+            if found is None:
+                flat_refused += 1
+                continue
+            if name == 'flat':
+                both.append(rows['sinusoids'][-1][1])
+            planning, length, steer, rate, error, corrections = found
+            rows[name].append((planning, length / rs_length, steer, rate, error, corrections))
         rows['reeds_shepp'].append((rs_time, 1.0, CAR.max_steering_angle, math.inf, 0.0, 0))
         k_time, k_length, k_steer, k_error = ompl.kpiece(goal)
         rows['kpiece1'].append((k_time, k_length / rs_length, k_steer, math.inf, k_error, 0))
@@ -172,6 +205,8 @@ def main() -> None:
               f'{percentiles(values[:, 2])} | {rate} | {percentiles(values[:, 4], "{:.1e}")} | '
               f'{percentiles(values[:, 5], "{:.0f}")} |')
     ratios = np.array(rows['sinusoids'])[:, 1]
+    print(f'flat plans refused {flat_refused} of the {args.goals} goals (one gear, no room); '
+          f'on the {len(both)} they reach the sinusoids are {percentiles(both)} × Reeds-Shepp')
     print(f'sinusoids longer than Reeds-Shepp in {np.mean(ratios > 1) * 100:.0f} % of the goals; '
           f'shorter than KPIECE1 in '
           f'{np.mean(ratios < np.array(rows["kpiece1"])[:, 1]) * 100:.0f} %')
