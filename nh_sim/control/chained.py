@@ -30,8 +30,11 @@ b/ω = Δx3/(πE), the amplitude of x2, and step 3 b/(2ω) = 2Δx4/(πE²): a lo
 excursion steers less. The path of each step does not depend on its duration; the
 steering rate and the speed scale as 1/duration. So :func:`plan_car` takes the shortest
 excursions whose steering angle stays within the limit (and the heading within the
-chart, |θ| ≤ ``CHART_HEADING``), then stretches each step's time until the steering rate
-and the speed are within theirs, or refuses the goal with the reason.
+chart, |θ| ≤ ``CHART_HEADING``), but none shorter than the balanced one (E / l equal to
+l b/ω, resp. l b/(2ω): E = l √(|Δx3|/π), E = l (2|Δx4|/(π l))^(1/3)), so that a small
+change moves the car and its steering by small amounts; then it stretches each step's
+time until the steering rate and the speed are within theirs (and to ``MIN_LINE_TIME``,
+``MIN_BRACKET_TIME`` at least), or refuses the goal with the reason.
 """
 
 from __future__ import annotations
@@ -48,9 +51,11 @@ CHART_HEADING = 1.3  # rad: the plan keeps |θ| in the goal's frame below this (
 EXCURSION_GROWTH, EXCURSION_TRIES = 1.1, 80  # the excursions E tried: E_0 × 1.1^k
 SAMPLES = 200  # points of a step at which the limits are checked
 RATE_MARGIN = 1.02  # the durations leave 2 % to the steering-rate and speed limits
-NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step
-STEERING_GAIN = 0.3  # of the steering angle's error taken out per period (stable for
-#                     commands up to about four periods late)
+NEGLIGIBLE = 1e-12  # a coordinate change below this needs no step; an angle's rounding
+MIN_LINE_TIME, MIN_BRACKET_TIME = 1.0, 2.0  # s: a straight step and a bracket step last at
+#   least this: a small one steers slowly, and the jitter of the commands' lateness errs
+#   by less (its error in a step of T s falls as T^-1.5)
+KEPT_ERROR = 0.5  # of the tolerance: a heading or lateral error below it gets no bracket step
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
 
 
@@ -262,7 +267,7 @@ def _within(step: Step, z0, limits: Limits):
     """The step stretched into the rate and speed limits and its end, or None when its
     steering angle or heading leaves the limits."""
     peaks, end = _peaks(step, z0, limits.wheelbase)
-    if peaks[0] > limits.max_steering_angle or peaks[1] > CHART_HEADING:
+    if peaks[0] > limits.max_steering_angle + NEGLIGIBLE or peaks[1] > CHART_HEADING:
         return None
     factor = RATE_MARGIN * max(peaks[2] / limits.max_steering_rate,
                                peaks[3] / limits.max_speed, 1e-3) / step.duration
@@ -282,12 +287,17 @@ def _bracket_step(design, change: float, z0, limits: Limits, what: str, shortest
                       f'and |heading| < {CHART_HEADING} rad from the goal')
 
 
-def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPlan:
+def plan_car(start, goal, limits: Limits, period: float | None = None,
+             within=(NEGLIGIBLE, NEGLIGIBLE)) -> CarPlan:
     """Murray–Sastry steering of the car from ``start`` (x, y, θ, φ) to the pose ``goal``
     (x, y, θ) with the steering straight, within ``limits``; :class:`PlanRefused` says why
     a goal cannot be reached. With a control ``period`` (s) every step lasts a whole
-    number of periods, at least ``MIN_PERIODS`` (stretched: slower, the same path), so that
-    inputs held over each period from its midpoint follow the plan to second order."""
+    number of periods, at least ``MIN_PERIODS`` and ``MIN_LINE_TIME`` (a bracket step
+    ``MIN_BRACKET_TIME``; stretched: slower, the same path), so that inputs held over each
+    period from its midpoint follow the plan to second order. A tan(heading) and a lateral
+    offset (m) already ``within`` (the pair) need no bracket step (a correction then only
+    straightens the steering and drives straight: first-order steps, whose errors are as
+    small as the change)."""
     relative = pose_in_frame(goal, start[:3])
     relative[2] = wrap(relative[2])
     if not abs(relative[2]) < CHART_HEADING:
@@ -302,19 +312,28 @@ def plan_car(start, goal, limits: Limits, period: float | None = None) -> CarPla
             step, z = _within(design(z), z, limits)  # within: |φ| falls, θ is kept
             steps.append(step)
     # the excursions begin where |x2| ≤ tan φ_max / l would first hold (x2's amplitudes
-    # above), a little short of it
-    max_x2 = math.tan(limits.max_steering_angle) / limits.wheelbase
-    for design, index, what, shortest in (
-            (first_bracket, 2, 'tan(heading)', lambda d: abs(d) / (math.pi * max_x2)),
+    # above), a little short of it, or where the excursion in wheelbases equals the
+    # amplitude of l x2 (about the steering angle's, rad), if that is longer: a small
+    # change then moves the car and its steering by small amounts (the square root of
+    # Δx3, the cube root of Δx4), and so do the errors of the commands taken late, so that
+    # the corrections converge
+    l = limits.wheelbase
+    max_x2 = math.tan(limits.max_steering_angle) / l
+    for design, index, what, shortest, balanced in (
+            (first_bracket, 2, 'tan(heading)', lambda d: abs(d) / (math.pi * max_x2),
+             lambda d: l * math.sqrt(abs(d) / math.pi)),
             (second_bracket, 3, 'the lateral offset',
-             lambda d: math.sqrt(2 * abs(d) / (math.pi * max_x2)))):
-        if abs(z[index]) > NEGLIGIBLE:
+             lambda d: math.sqrt(2 * abs(d) / (math.pi * max_x2)),
+             lambda d: l * (2 * abs(d) / (math.pi * l)) ** (1 / 3))):
+        if abs(z[index]) > max(within[index - 2], NEGLIGIBLE):
             step, z = _bracket_step(design, -z[index], z, limits, what,
-                                    0.8 * shortest(z[index]))
+                                    max(0.8 * shortest(z[index]), balanced(z[index])))
             steps.append(step)
     if period is not None:
-        steps = [step.stretched(math.ceil(max(step.duration / period, MIN_PERIODS) - 1e-9)
-                                * period / step.duration) for step in steps]
+        shortest = lambda step: max(step.duration / period, MIN_PERIODS,  # noqa: E731
+                                    (MIN_BRACKET_TIME if step.level else MIN_LINE_TIME) / period)
+        steps = [step.stretched(math.ceil(shortest(step) - 1e-9) * period / step.duration)
+                 for step in steps]
     return CarPlan(goal, to_chained([*relative, start[3]], limits.wheelbase), steps,
                    limits.wheelbase)
 
@@ -330,10 +349,13 @@ class CarSteering:
     """Drives the car to a goal on measured states, one held command a control period: the
     plan's inputs at the period's midpoint (open loop within a plan: commands that come
     late by about the same time, as to a free-running simulator, follow the same path
-    later, its steps starting and ending at rest); at a plan's end, within ``tolerance``
-    (position m, heading and steering rad) it has arrived, else a correction is planned
-    from the measured state (at most ``max_corrections``; each one is smaller, the held
-    inputs' error being second order in the period)."""
+    later, its steps starting and ending at rest). After a plan's end it holds (0, 0)
+    until two measurements in a row are equal (the car at rest: every late command taken,
+    however late); then, within ``tolerance`` (position m, heading and steering rad) it
+    has arrived, else a correction is planned from the measured state (at most
+    ``max_corrections``; each one is smaller: its excursions scale with the error, the held
+    inputs' error is second order in the period, and errors within ``KEPT_ERROR`` of the
+    tolerance get no bracket step)."""
 
     def __init__(self, limits: Limits, period: float, tolerance=(1e-3, 1e-3),
                  max_corrections: int = 6) -> None:
@@ -347,14 +369,20 @@ class CarSteering:
         self.goal, self.corrections = tuple(float(v) for v in goal), 0
         self._plan(time, state)
 
+    def _make_plan(self, state):
+        """The plan from the measured ``state`` to the goal (PlanRefused: why not)."""
+        return plan_car(state, self.goal, self.limits, self.period,
+                        (KEPT_ERROR * self.tolerance[1], KEPT_ERROR * self.tolerance[0]))
+
     def _plan(self, time: float, state) -> None:
         try:
-            self.plan = plan_car(state, self.goal, self.limits, self.period)
+            self.plan = self._make_plan(state)
         except PlanRefused as refusal:
             self.status, self.reason, self.plan = Status.FAILED, str(refusal), None
             raise
         self.start, self.status, self.reason = time, Status.MOVING, ''
         self.plans_made += 1
+        self.ended_at = None  # the state measured first after the plan's end
 
     def errors(self, state) -> tuple[float, float, float]:
         """(position m, heading rad, steering rad) of ``state`` from the goal."""
@@ -365,7 +393,13 @@ class CarSteering:
         """(v, ω) to hold over [time, time + period) from the state measured at ``time``."""
         if self.status is not Status.MOVING:
             return 0.0, 0.0
-        if time - self.start >= self.plan.duration - 1e-9 * self.period:
+        if self.ended_at is None and time - self.start >= self.plan.duration - 1e-9 * self.period:
+            self.ended_at = ()  # the plan over: (0, 0) until the car is at rest
+        if self.ended_at is not None:
+            state = tuple(float(v) for v in state)
+            if state != self.ended_at:  # not yet at rest
+                self.ended_at = state
+                return 0.0, 0.0
             position, heading, steering = self.errors(state)
             if position <= self.tolerance[0] and max(heading, steering) <= self.tolerance[1]:
                 self.status = Status.ARRIVED
@@ -380,8 +414,4 @@ class CarSteering:
                 self._plan(time, state)
             except PlanRefused:
                 return 0.0, 0.0
-        elapsed = time - self.start
-        speed, rate = self.plan.inputs(elapsed + 0.5 * self.period)
-        rate += STEERING_GAIN * (self.plan.state(elapsed)[3] - state[3]) / self.period
-        limit = self.limits.max_steering_rate
-        return speed, min(max(rate, -limit), limit)
+        return self.plan.inputs(time - self.start + 0.5 * self.period)
