@@ -239,7 +239,7 @@ def as_system_file(declaration):
         definitions=dict(declaration.definitions),
         **({'attitudes': [dict(frame=a.frame, quaternion=list(a.quaternion), matrix=a.matrix,
                                body=list(a.body), spatial=list(a.spatial))
-                          for a in declaration.attitudes]}
+                          for a in declaration.attitudes], 'fused': list(declaration.fused)}
            if isinstance(declaration, AttitudeDeclaration) else {})), sort_keys=False)
 
 

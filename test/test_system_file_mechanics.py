@@ -453,3 +453,29 @@ def test_a_bad_kept_name_is_refused_on_its_line(tmp_path, kept, words):
     with pytest.raises(SystemFileError) as refused:
         check(load(path))
     assert str(refused.value).startswith(f'{path}:{line + 1}: ') and words in str(refused.value)
+
+
+@pytest.mark.parametrize('fused, words', [('[rk4, rk4]', "'rk4' is not one of"),
+                                          ('[euler]', "'euler' is not one of"),
+                                          ('["__import__(\'os\').system(\'x\')"]',
+                                           'not a usable name')])
+def test_a_bad_fused_integrator_is_refused_on_its_line(tmp_path, fused, words):
+    from nh_sim.mechanics.yaml_system import SystemFileError, load
+    lines = RATTLEBACK.read_text().splitlines() + [f'fused: {fused}']
+    path = tmp_path / 'rattleback.yaml'
+    path.write_text('\n'.join(lines) + '\n')
+    with pytest.raises(SystemFileError) as refused:
+        load(path)
+    assert str(refused.value).startswith(f'{path}:{len(lines)}: ') and words in str(refused.value)
+
+
+def test_fused_steps_are_chosen_in_a_file_with_attitudes_only(tmp_path):
+    from nh_sim.mechanics.yaml_system import SystemFileError, load
+    assert load(RATTLEBACK).declaration.fused == ('rk4', 'dopri5')  # the default
+    path = tmp_path / 'rattleback.yaml'
+    path.write_text(RATTLEBACK.read_text() + 'fused: [dop853]\n')
+    assert load(path).declaration.fused == ('dop853',)
+    disk = tmp_path / 'vertical_disk.yaml'
+    disk.write_text((REPO / 'systems' / 'vertical_disk.yaml').read_text() + 'fused: [rk4]\n')
+    with pytest.raises(SystemFileError, match='the section fused needs attitudes'):
+        load(disk)

@@ -53,9 +53,10 @@ TWIST_SYMBOLS = {'linear_x': 'linear.x', 'linear_y': 'linear.y', 'linear_z': 'li
                  'angular_z': 'angular.z'}  # the cmd_vel fields, as the kinematic map names them
 POSE_FIELDS = ('x', 'y', 'yaw')
 MODES = ('dynamic', 'kinematic', 'prescribed')
+FUSED = ('rk4', 'dopri5', 'dop853')  # the integrators whose steps can be generated fused
 KEYS = ('name', 'title', 'coordinates', 'parameters', 'kinetic', 'potential', 'dissipation',
         'constraints', 'speeds', 'inputs', 'definitions', 'odometry', 'joints', 'kinematic',
-        'modes', 'prescribed', 'attitudes', 'kept', *yaml_bodies.KEYS)
+        'modes', 'prescribed', 'attitudes', 'kept', 'fused', *yaml_bodies.KEYS)
 ATTITUDE_KEYS = ('frame', 'quaternion', 'matrix', 'body', 'spatial')
 REQUIRED = ('coordinates', 'kinetic', 'speeds')
 PARAMETER_KEYS = ('symbol', 'default', 'range', 'unit', 'meaning', 'note')
@@ -237,6 +238,20 @@ def _kept(reader: _Reader, sections, definitions) -> tuple[str, ...]:
     return tuple(kept)
 
 
+def _fused(reader: _Reader, sections) -> tuple[str, ...]:
+    """The integrators of ``fused`` whose steps are generated fused (default RK4 and
+    dopri5: :class:`~nh_sim.mechanics.attitude.AttitudeDeclaration`), each named once."""
+    if 'fused' not in sections:
+        return AttitudeDeclaration.fused
+    fused = []
+    for node in reader.sequence(sections['fused'][1], 'fused'):
+        method = reader.name(node, 'an integrator')
+        if method not in FUSED or method in fused:
+            reader.fail(node, f'fused: {method!r} is not one of {list(FUSED)} named once')
+        fused.append(method)
+    return tuple(fused)
+
+
 def _uses_time(texts) -> bool:
     return any(expressions.TIME in identifiers(text) for text in texts)
 
@@ -342,11 +357,15 @@ def load(path, reserved_parameters=()) -> SystemFile:
                 reader.fail(sections[key][0], f'the section {key} is not available with '
                             'attitudes or the time t in the mechanics')
         declaration = AttitudeDeclaration(**fields, attitudes=attitudes, timed=timed,
-                                          kept=_kept(reader, sections, definitions))
+                                          kept=_kept(reader, sections, definitions),
+                                          fused=_fused(reader, sections))
     else:
         if 'kept' in sections:
             reader.fail(sections['kept'][0], 'the section kept needs attitudes or the time '
                         't in the mechanics (Hamel\'s equations keep definitions whole)')
+        if 'fused' in sections:
+            reader.fail(sections['fused'][0], 'the section fused needs attitudes or the time '
+                        't in the mechanics (the others always have fused RK4 and dopri5 steps)')
         declaration = Declaration(**fields, prescribed=_prescribed(
             path, reader, named_expressions, coordinates, speeds, inputs))
 
