@@ -18,7 +18,7 @@ from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, Generalis
                            HeisenbergSystem, RollerRacer, SatelliteRotor, TodaLattice,
                            UnicycleRotor, VerticalDisk)
 from nh_sim.models.bicycle import WhippleBicycle
-from nh_sim.models.car import Car
+from nh_sim.models.car_dynamics import DynamicCar
 from nh_sim.models.knife_edge import KnifeEdge
 from nh_sim.models.rattleback import Rattleback
 from nh_sim.models.rolling_ball import RollingBall
@@ -164,7 +164,7 @@ SIMULATORS = {
     'heisenberg_sim': HeisenbergSystem,
     'ball_sim': RollingBall,
     'bicycle_sim': WhippleBicycle,
-    'car_sim': Car,  # steering_input yaw_rate (the default)
+    'car_sim': DynamicCar,  # steering_input yaw_rate (the default)
     'trailer_sim': CarWithTrailers,  # steering_input yaw_rate (the default)
 }
 

@@ -196,8 +196,40 @@ HEISENBERG = Declaration(
     inputs=(('u1', 'x_dot'), ('u2', 'y_dot')),  # (1.8.2): the forces u1 X1 + u2 X2
 )
 
+# The car of car_sim's dynamic mode (nh_sim.models.car_dynamics): the bicycle model of a
+# car (DESIGN.md §7), its rear-axle midpoint (x, y), heading θ and steering angle φ; the
+# body's centre of mass b ahead of the rear axle, the steered front axle a body of its own
+# turning at θ' + φ' (massless wheels); rear-wheel drive
+CAR = Declaration(
+    name='car',
+    title='The car (bicycle model): both axles roll without slipping, rear-wheel drive',
+    coordinates=('x', 'y', 'theta', 'phi'),
+    parameters=(
+        Parameter('wheelbase', 'l', 0.3, 1e-3, 100.0, 'm', 'rear axle to front axle'),
+        Parameter('mass', 'm', 2.0, 1e-6, 1e6, 'kg', 'mass of the car'),
+        Parameter('yaw_inertia', 'I', 0.03, 1e-9, 1e9, 'kg m^2',
+                  'moment of inertia of the body about the vertical through its centre of '
+                  'mass'),
+        Parameter('com_offset', 'b', 0.15, -1e3, 1e3, 'm',
+                  'centre of mass ahead of the rear axle midpoint, on the axis of the car'),
+        Parameter('steering_inertia', 'J', 1e-3, 1e-9, 1e9, 'kg m^2',
+                  'moment of inertia of the steered front axle about its steering axis'),
+    ),
+    # the body's centre of mass (x + b cos θ, y + b sin θ), the front axle turning at θ' + φ'
+    kinetic='m/2*(x_dot**2 + y_dot**2) + m*b*theta_dot*(y_dot*cos(theta) - x_dot*sin(theta))'
+            ' + (I + m*b**2)/2*theta_dot**2 + J/2*(theta_dot + phi_dot)**2',
+    constraints=('y_dot*cos(theta) - x_dot*sin(theta)',  # the rear axle does not slip
+                 # nor the front one: its midpoint (x + l cos θ, y + l sin θ) moves along θ + φ
+                 'y_dot*cos(theta + phi) - x_dot*sin(theta + phi) + l*theta_dot*cos(phi)'),
+    speeds=(('v', 'x_dot*cos(theta) + y_dot*sin(theta)'), ('phi_dot', 'phi_dot')),
+    # the drive force at the rear axle along the heading; the steering torque between the
+    # body and the front axle (its power τ (θ' + φ') − τ θ')
+    inputs=(('drive', 'x_dot*cos(theta) + y_dot*sin(theta)'), ('steering', 'phi_dot')),
+)
+
 ALL = (VERTICAL_DISK, CHAPLYGIN_SLEIGH, CART_PENDULUM, ROLLER_RACER, UNICYCLE_ROTOR,
-       FALLING_DISK, KNIFE_EDGE, HEISENBERG)
+       FALLING_DISK, KNIFE_EDGE, HEISENBERG,
+       CAR)
 
 # The systems whose variational (vakonomic) equations are generated too
 # (nh_sim.mechanics.vakonomic): the declaration and its multipliers (state name, sign σ of

@@ -40,7 +40,7 @@ The inputs come in two forms, chosen at start-up (:data:`STEERING_INPUTS`):
 The state also carries v and φ' (set from the command: the twist and the joint
 velocities of the outputs) and the four wheels' rolling angles. A command past a limit
 is clipped and the limit named (:meth:`Car.clipped`); a state past the steering limit is
-refused.
+refused. car_sim's dynamic mode (masses, efforts) is :mod:`nh_sim.models.car_dynamics`.
 """
 
 from __future__ import annotations
@@ -49,13 +49,16 @@ import math
 
 import numpy as np
 
+from nh_sim.mechanics.systems import CAR
 from nh_sim.models.base import Model, Outputs, PhysicalParameter, planar_outputs
+from nh_sim.models.declared import declared_parameters
 
 WHEELS = ('rear_left_wheel', 'rear_right_wheel', 'front_left_wheel', 'front_right_wheel')
 CAR_STATE = ('x', 'y', 'theta', 'phi', 'v', 'phi_dot') + WHEELS
 CAR_JOINTS = ('steering', 'front_left_steering', 'front_right_steering') + WHEELS
 INNER_WHEEL_MARGIN = 0.05  # the inner front wheel's l − (t/2) tan φ_max ≥ this × l
 STEERING_TOLERANCE = 1e-9  # rad: a state's |φ| may exceed φ_max by this (rounding)
+_WHEELBASE = next(p for p in declared_parameters(CAR) if p.name == 'wheelbase')
 
 
 def clip(value: float, limit: float) -> float:
@@ -67,8 +70,7 @@ class Car(Model):
 
     name = 'car'
     parameters = (
-        PhysicalParameter('wheelbase', 0.3, 1e-3, 100.0,
-                          'l: rear axle to front axle (m)'),
+        _WHEELBASE,  # the dynamic mode's declaration has it (nh_sim.models.car_dynamics)
         PhysicalParameter('track', 0.25, 0.0, 100.0,
                           't: distance between the left and right wheels of an axle (m)'),
         PhysicalParameter('wheel_radius', 0.05, 1e-4, 10.0, 'R: wheel radius (m)'),

@@ -13,7 +13,7 @@ simulator's (:class:`~nh_sim.nodes.sim_node.SimNode`), and the choice is reporte
 
 from __future__ import annotations
 
-from nh_sim.models import car, knife_edge, trailer, vertical_disk
+from nh_sim.models import car, car_dynamics, knife_edge, trailer, vertical_disk
 from nh_sim.models.rattleback import SHAPES
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.parameters import Spec, declare
@@ -34,7 +34,7 @@ STEERING_INPUT = Spec('steering_input', 'yaw_rate', "what cmd_vel's angular.z is
 CHOICES = {'knife_edge_sim': (PRINCIPLE, knife_edge.PRINCIPLES),
            'disk_sim': (PRINCIPLE, vertical_disk.PRINCIPLES),
            'rattleback_sim': (SHAPE, SHAPES),
-           'car_sim': (STEERING_INPUT, car.STEERING_INPUTS),
+           'car_sim': (STEERING_INPUT, car_dynamics.STEERING_INPUTS),
            'trailer_sim': (STEERING_INPUT, trailer.STEERING_INPUTS)}
 
 
