@@ -2,7 +2,8 @@
 shipped config): car_sim paused and stepped (~/step), driven by cmd_vel (v, yaw rate r) as
 ros2_controllers' steering controllers read it, runs its rear axle on the circle of radius
 v / r; a yaw rate past the steering limit is clipped and /diagnostics counts it under its
-limit. trailer_sim publishes every trailer's pose and hitch angle."""
+limit. In dynamic mode, paused and stepped under a constant effort_cmd, it runs as the
+in-process Simulation does. trailer_sim publishes every trailer's pose and hitch angle."""
 
 import math
 
@@ -12,14 +13,18 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseArray, Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
 
 from nh_sim.models.car import Car
-from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
+from nh_sim.models.car_dynamics import DynamicCar
+from nh_sim.simulation import Simulation
+from rosutil import REPO, NodeProcess, diagnostics_of, shipped_parameters, stamp_seconds
 
 NS = '/test_car_sim'
 NODE = f'{NS}/car_sim'
 TOPICS = [f'{NS}/odom', f'{NS}/joint_states']
 TRAILERS_NS = '/test_trailer_sim'
+DYNAMIC_NS = '/test_car_sim_dynamic'
 
 
 @pytest.fixture(scope='module')
@@ -81,6 +86,52 @@ def test_a_yaw_rate_past_the_steering_limit_is_clipped_and_counted(car_sim, prob
     counted = lambda: (diagnostics_of(diagnostics, NODE) or {}).get(  # noqa: E731
         'clipped_cmd_vel_max_steering_angle')
     probe.wait_for(lambda: counted() and int(counted()) >= 1, 15.0, 'the clipped count')
+
+
+def measured_state(odom, joints):
+    """The car's state from one stamp's odometry and joint_states (every entry is there)."""
+    q = odom.pose.pose.orientation
+    named = dict(zip(joints.name, zip(joints.position, joints.velocity)))
+    return [odom.pose.pose.position.x, odom.pose.pose.position.y, 2 * math.atan2(q.z, q.w),
+            named['steering'][0], odom.twist.twist.linear.x, named['steering'][1],
+            *(named[wheel][0] for wheel in Car.state_names[6:])]
+
+
+def test_the_dynamic_car_stepped_under_an_effort_is_the_in_process_simulation(probe):
+    """mode: dynamic, paused: effort_cmd (drive 0.4 N, steering 5e-4 N m) is held (the
+    held measurement's steering effort shows it), then 50 ~/step periods from the initial
+    state run as Simulation.as_node does in process, to 1e-9."""
+    shipped = shipped_parameters('car_sim')
+    initial = [0.0, 0.0, 0.3, 0.1, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0]
+    effort = [0.4, 5e-4]
+    node, topics = f'{DYNAMIC_NS}/car_sim', [f'{DYNAMIC_NS}/odom', f'{DYNAMIC_NS}/joint_states']
+    odom, joints = probe.listen(Odometry, topics[0]), probe.listen(JointState, topics[1])
+    sim = NodeProcess('car_sim', '--params-file', str(REPO / 'config/car_sim.yaml'), '-r',
+                      f'__ns:={DYNAMIC_NS}', '-p', 'mode:=dynamic', '-p', 'paused:=true',
+                      '-p', 'cmd_vel_timeout:=0.0', '-p', f'initial_state:={initial}')
+    try:
+        pub = probe.publisher(Float64MultiArray, f'{DYNAMIC_NS}/effort_cmd', timeout=30.0)
+        pub.publish(Float64MultiArray(data=effort))
+        probe.wait_for(lambda: joints and dict(zip(joints[-1].name, joints[-1].effort)).get(
+            'steering') == effort[1], 20.0, 'the effort held by the paused car')
+        assert stamp_seconds(odom[-1]) == 0.0
+        stepped = [tuple(probe.step(node, topics).values()) for _ in range(50)]
+    finally:
+        code = sim.stop()
+    assert code == 0, sim.output()
+    model = DynamicCar(**{p.name: shipped[p.name] for p in DynamicCar.parameters})
+    reference = Simulation.as_node(model, 'dynamic', initial, integrator=shipped['integrator'],
+                                   dt=shipped['dt'], publish_rate=shipped['publish_rate'])
+    reference.command = np.array(effort)
+    times, states = reference.run(1.0, every=round(0.02 / shipped['dt']))
+    measured = np.array([measured_state(o, j) for o, j in stepped])
+    assert [stamp_seconds(o) for o, _ in stepped] == pytest.approx(times[1:], abs=1e-12)
+    measured[:, 2] = states[1:, 2] + np.remainder(measured[:, 2] - states[1:, 2] + math.pi,
+                                                  2 * math.pi) - math.pi  # yaw in (−π, π]
+    worst = np.max(np.abs(measured - states[1:]))
+    print(f'over topics: 50 stepped periods, {worst:.1e} from the in-process Simulation')
+    assert np.ptp(states[:, 4]) > 0.1 and np.ptp(states[:, 3]) > 0.1  # it drives and steers
+    assert worst < 1e-9
 
 
 def test_trailer_sim_publishes_every_trailer_pose_and_hitch(probe):
