@@ -6,8 +6,9 @@ simulation time); the law holds while that stays below its delay margin (0.08 s 
 2 m/s, 0.92 s at 8 m/s at 50 Hz: nh_sim.control.delay_margin, reported in
 /diagnostics at ``bicycle_speed``). Oracle: after 8 s the roll is below 1e-3 rad, unless
 the stabiliser reported in /diagnostics that it was falling behind (its mean uncovered
-lateness above the margin): on a loaded machine that is the measured reason, printed
-with the lateness. A bicycle lost while the stabiliser kept within its margin fails.
+lateness above the margin) or an answer later than the margin (its peak_lateness): on a
+loaded machine that is the measured reason, printed with the lateness. A bicycle lost
+while every answer came within the margin fails.
 """
 
 import numpy as np
@@ -69,5 +70,11 @@ def test_the_stabiliser_holds_the_free_running_bicycle_or_says_it_falls_behind(p
               f'{report["peak_lateness"]} s, {report["late_answers"]} late answers, delay '
               f'margin {report["delay_margin"]} s; falling behind reported '
               f'{len(behind)} times{": " + behind[0] if behind else ""}')
-        assert late < 1e-3 or behind, (f'{ns}: lost (|roll| {late:.3g} rad) while the '
-                                       'stabiliser kept within its delay margin')
+        # a single answer later than the margin can lose it too (seen at 2 m/s with three
+        # test workers on 2 cores: one answer 0.2 s late, margin 0.08 s, the mean 0.02 s):
+        # the stabiliser reports its peak lateness beside its margin
+        past_margin = report['delay_margin'] != 'none' \
+            and float(report['peak_lateness']) > float(report['delay_margin'])
+        assert late < 1e-3 or behind or past_margin, (
+            f'{ns}: lost (|roll| {late:.3g} rad) while every answer of the stabiliser came '
+            'within its delay margin')
