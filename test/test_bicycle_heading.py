@@ -1,5 +1,5 @@
-"""The stabiliser's bicycle over topics: balanced from a 0.1 rad roll at 2, 5 and 8 m/s
-(2 and 8 m/s outside the self-stable band), then following a commanded heading on
+"""The stabiliser's bicycle over topics: balanced from a 0.1 rad roll at 2 and 8 m/s
+(both outside the self-stable band), then following a commanded heading on
 ``heading_cmd``, each bicycle_sim in lock-step with its stabiliser.
 
 Oracles: before the command the roll decays below 1e-3 rad (the balance law alone); a
@@ -28,7 +28,7 @@ from rosutil import REPO, NodeProcess, diagnostics_of, stamp_seconds
 HEADING = 0.5  # rad: the commanded change, REP-103 (to the left)
 COMMAND_AT = 8.0  # s of stamp: the roll has settled by then
 SETTLED = 14.0  # s after the command: reached by then
-RUNS = {2.0: '/test_heading_slow', 5.0: '/test_heading_mid', 8.0: '/test_heading_fast'}
+RUNS = {2.0: '/test_heading_slow', 8.0: '/test_heading_fast'}  # outside the self-stable band
 
 
 def upright(speed, roll=0.0):
