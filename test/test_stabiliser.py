@@ -637,7 +637,11 @@ def test_unicycle_kept_upright_in_lockstep_by_the_default_law_and_falls_without(
         probe.wait_for(lambda: probe.node.count_subscribers(f'{ns}/joint_states') > 1, 30.0,
                        f'the stabiliser of {ns}')
         processes.append(started('unicycle_rotor_sim', ns, lockstep=True, real_time_factor=0.0,
-                                 publish_rate=100.0, initial_state=x0))
+                                 publish_rate=100.0, initial_state=x0, paused=True))
+    for ns in laws:  # the probe hears each from its first step on (it falls within 0.64 s)
+        probe.wait_for(lambda: measured[ns], 30.0, f'the paused simulator of {ns}')
+    for ns in laws:
+        assert probe.set_parameters(f'{ns}/unicycle_rotor_sim', paused=False)[0].successful
     full, off = measured['/test_unicycle_full'], measured['/test_unicycle_off']
     probe.wait_for(lambda: full and stamp_seconds(full[-1]) >= UNICYCLE_SPAN, 30.0,
                    f'{UNICYCLE_SPAN} s of simulation under the full law',
