@@ -141,12 +141,12 @@ def _started(overrides: dict[str, str], ros_args=()):
     machine code, and compiling took half of a docs build."""
     import rclpy
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    compiling = os.environ.get('NH_SIM_COMPILE')
-    os.environ['NH_SIM_COMPILE'] = '0'
     args = ['nh_sim', '--ros-args', '--log-level', 'warn', '-r', f'__ns:={NAMESPACE}']
     for name, value in overrides.items():
         args += ['-p', f'{name}:={value}']
     rclpy.init(args=[*args, *ros_args], domain_id=private_domain())
+    compiling = os.environ.get('NH_SIM_COMPILE')  # after init: a refused init leaves it be
+    os.environ['NH_SIM_COMPILE'] = '0'
     try:
         yield
     finally:
