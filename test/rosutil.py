@@ -27,7 +27,7 @@ from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters
 # writer's samples are acknowledged once in this queue, and the oldest give way when full)
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 IDEMPOTENT_SERVICES = (GetParameters, ListParameters, DescribeParameters, SetParameters)
-ASK_AGAIN_AFTER = 5.0  # s without an answer to a parameter query
+ASK_AGAIN_AFTER = 5.0  # s without an answer to a parameter query or a reset
 BIN = Path(sys.executable).parent
 REPO = Path(__file__).resolve().parents[1]
 
@@ -41,6 +41,7 @@ class Probe:
         self.executor.add_node(self.node)
         self.inbox = defaultdict(list)
         self.subscriptions = {}
+        self.clients = {}
 
     def listen(self, msg_type, topic: str) -> list:
         """Subscribe to ``topic``; messages go to the returned list as they arrive."""
@@ -149,6 +150,13 @@ class Probe:
         while time.monotonic() < deadline:
             self.executor.spin_once(timeout_sec=0.01)
 
+    def _client(self, srv_type, name: str):
+        """The probe's client of service ``name`` (created on first use, kept)."""
+        key = (srv_type, name)
+        if key not in self.clients:
+            self.clients[key] = self.node.create_client(srv_type, name)
+        return self.clients[key]
+
     def call(self, srv_type, name: str, request, timeout: float = 30.0):
         """The answer of service ``name`` (see :meth:`call_all`)."""
         return self.call_all(srv_type, {name: request}, timeout)[name]
@@ -158,39 +166,36 @@ class Probe:
         at once, within ``timeout`` s. A query of parameters (idempotent) still unanswered
         after a few seconds is asked again: a service can be ready before its response
         writer has matched this client's reader, and an answer sent then is lost (seen with
-        20 nodes starting at once on a busy machine). Other requests (``~/step``,
-        ``~/reset``) are sent once."""
-        clients = {name: self.node.create_client(srv_type, name) for name in requests}
+        20 nodes starting at once on a busy machine; a probe keeps its clients, so that it is
+        a first call's risk only). So is a ``~/reset`` (a reset again is the same reset).
+        Other requests (``~/step``) are sent once."""
+        clients = {name: self._client(srv_type, name) for name in requests}
+        again = srv_type in IDEMPOTENT_SERVICES or all(n.endswith('/reset') for n in requests)
+        # ``timeout`` bounds a stall: many nodes starting at once on a loaded machine come
+        # up (and answer) one by one, each late, none stuck
+        self.wait_for(lambda: all(c.service_is_ready() for c in clients.values()),
+                      timeout, f'services {sorted(clients)}',
+                      progress=lambda: sum(c.service_is_ready() for c in clients.values()))
+        futures = {name: [clients[name].call_async(r)] for name, r in requests.items()}
+        asked = time.monotonic()
+
+        def waiting() -> list[str]:
+            return [n for n, fs in futures.items() if not any(f.done() for f in fs)]
+
+        def answered() -> bool:
+            nonlocal asked
+            unanswered = waiting()
+            if unanswered and again and time.monotonic() - asked >= ASK_AGAIN_AFTER:
+                for name in unanswered:
+                    futures[name].append(clients[name].call_async(requests[name]))
+                asked = time.monotonic()
+            return not unanswered
         try:
-            # ``timeout`` bounds a stall: many nodes starting at once on a loaded machine come
-            # up (and answer) one by one, each late, none stuck
-            self.wait_for(lambda: all(c.service_is_ready() for c in clients.values()),
-                          timeout, f'services {sorted(clients)}',
-                          progress=lambda: sum(c.service_is_ready() for c in clients.values()))
-            futures = {name: [clients[name].call_async(r)] for name, r in requests.items()}
-            asked = time.monotonic()
-
-            def waiting() -> list[str]:
-                return [n for n, fs in futures.items() if not any(f.done() for f in fs)]
-
-            def answered() -> bool:
-                nonlocal asked
-                unanswered = waiting()
-                if unanswered and srv_type in IDEMPOTENT_SERVICES \
-                        and time.monotonic() - asked >= ASK_AGAIN_AFTER:
-                    for name in unanswered:
-                        futures[name].append(clients[name].call_async(requests[name]))
-                    asked = time.monotonic()
-                return not unanswered
-            try:
-                self.wait_for(answered, timeout, 'the answers', progress=lambda: len(waiting()))
-            except AssertionError as error:
-                raise AssertionError(f'{error} of {sorted(waiting())}') from None
-            return {name: next(f for f in fs if f.done()).result()
-                    for name, fs in futures.items()}
-        finally:
-            for client in clients.values():
-                self.node.destroy_client(client)
+            self.wait_for(answered, timeout, 'the answers', progress=lambda: len(waiting()))
+        except AssertionError as error:
+            raise AssertionError(f'{error} of {sorted(waiting())}') from None
+        return {name: next(f for f in fs if f.done()).result()
+                for name, fs in futures.items()}
 
     def set_parameters(self, node_name: str, **values):
         """Set parameters of a remote node; returns the list of SetParametersResult."""

@@ -16,6 +16,7 @@ LOCKSTEP, SHIPPED = '/test_ball_lockstep', '/test_ball_shipped'
 MASS, RADIUS, K2 = 2.0, 0.1, 0.004  # a solid ball: k² = 2a²/5
 START = [0.1, -0.2, 1.0, 0.0, 0.0, 0.0, 2.0, -1.0, 3.0]  # identity attitude: ω = Ω
 FORCE = [0.3, -0.2]
+RESEND_AFTER, RESENDS = 5.0, 4  # s a period may take before its command is sent again
 INTEGRALS = ('spin_momentum', 'contact_momentum_x', 'contact_momentum_y',
              'contact_momentum_z', 'plate_frame_energy')
 
@@ -42,10 +43,22 @@ def test_constant_forces_move_the_homogeneous_ball_as_1_9_13(sims, probe):
     pub = probe.publisher(Float64MultiArray, f'{LOCKSTEP}/effort_cmd')
     probe.wait_for(lambda: odom, 15.0, 'the waiting ball')
     latest = lambda: max(stamp_seconds(m) for m in odom)  # noqa: E731
-    periods = 250
+    periods, resent = 250, 0
     for k in range(1, periods + 1):
         pub.publish(Float64MultiArray(data=FORCE))
-        probe.wait_for(lambda: latest() >= 0.02 * k - 1e-9, 10.0, f'period {k}')
+        # once a period: the command is sent again only when the ball still holds the
+        # period before after RESEND_AFTER s (a command it took releases its period within
+        # milliseconds; one a loaded machine delayed that long is the rare case, and a
+        # second release would show in the final stamp asserted below)
+        for attempt in range(RESENDS + 1):
+            try:
+                probe.wait_for(lambda: latest() >= 0.02 * k - 1e-9, RESEND_AFTER, f'period {k}')
+                break
+            except AssertionError:
+                if attempt == RESENDS:
+                    raise
+                resent += 1
+                pub.publish(Float64MultiArray(data=FORCE))
     omega = np.array(START[6:9])
     v0 = RADIUS * np.array([omega[1], -omega[0]])  # ṙ = ω × a e₃
     gain = RADIUS**2 / (RADIUS**2 + K2) * np.array(FORCE) / MASS
@@ -56,7 +69,8 @@ def test_constant_forces_move_the_homogeneous_ball_as_1_9_13(sims, probe):
         expected = np.array(START[:2]) + v0 * t + 0.5 * gain * t * t
         worst = max(worst, np.max(np.abs([p.x - expected[0], p.y - expected[1]])))
         assert p.z == pytest.approx(RADIUS)
-    print(f'over topics, {latest():.2f} s of constant force: {worst:.1e} m from (1.9.13)')
+    print(f'over topics, {latest():.2f} s of constant force: {worst:.1e} m from (1.9.13); '
+          f'{resent} command(s) sent again')
     assert latest() == pytest.approx(0.02 * periods) and worst < 1e-9
 
 

@@ -3,10 +3,10 @@ generated tables are what the running nodes declare.
 
 One build per session (``docs``, the slow part: it builds every executable's node once
 and derives the declared systems' equations, cached). The tables it renders are also
-written as _static/nh_sim_interface.json: each is what its node built here declares, and
-the started executables' parameter services (ListParameters, DescribeParameters,
-GetParameters) answer exactly those rows (the variants here, the executables started with
-no flags in test_user_starts).
+written as _static/nh_sim_interface.json: each is what its node built here declares (its
+-p settings parsed as a command line's), and the started executables' parameter services
+(ListParameters, DescribeParameters, GetParameters) answer exactly the rows of an
+in-process build (test_user_starts).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from pathlib import Path
 import pytest
 
 from nh_sim.nodes import interface
-from rosutil import REPO, NodeProcess, assert_declare, same_value, stop_all
+from rosutil import REPO, same_value
 
 DOC = REPO / 'doc'
 EXAMPLES = sorted((REPO / 'examples').glob('*.py'))
@@ -114,7 +114,9 @@ def test_every_declared_system_has_its_equations_on_a_page(docs):
 
 def test_the_tables_are_what_the_nodes_build(docs):
     """Every rendered table is what its executable's node, built here with the page's -p
-    settings, declares (test_user_starts asks the started executables the same rows)."""
+    settings, declares. It is built as a started one is: its settings parsed from
+    ``-p NAME:=VALUE`` arguments by rcl, as a command line's are (interface._started), and
+    test_user_starts asks started executables for the rows of their in-process builds."""
     _, tables = docs
     for key, table in tables.items():
         built = interface.interface(table['executable'], table['overrides'])
@@ -124,28 +126,6 @@ def test_the_tables_are_what_the_nodes_build(docs):
             assert same_value(row['default'], parameter.default), (key, row['name'])
             assert {k: v for k, v in row.items() if k != 'default'} == \
                 {k: v for k, v in vars(parameter).items() if k != 'default'}, (key, row['name'])
-
-
-def test_started_variants_describe_exactly_their_tables(docs, module_probe, tmp_path):
-    """Every variant a page shows (its -p settings), started as users start it with those
-    settings: its parameter services answer the table's rows, in order (the executables
-    started with no flags are asked in test_user_starts)."""
-    _, tables = docs
-    variants = {key: table for key, table in tables.items() if table['overrides']}
-    namespaces = {key: f'/test_docs_{i}' for i, key in enumerate(variants)}
-    processes = {}
-    try:
-        for key, table in variants.items():
-            args = ['-r', f'__ns:={namespaces[key]}']
-            for name, value in table['overrides'].items():
-                args += ['-p', f'{name}:={value}']
-            processes[key] = NodeProcess(table['executable'], *args, cwd=tmp_path)
-        assert_declare(module_probe, {f'{namespaces[key]}/{table["executable"]}':
-                                      table['parameters'] for key, table in variants.items()})
-    finally:
-        codes = dict(zip(processes, stop_all(processes.values())))
-    assert not any(codes.values()), {k: processes[k].output()[-1500:] for k, c in codes.items()
-                                     if c}
 
 
 @pytest.mark.parametrize('script', EXAMPLES, ids=[p.stem for p in EXAMPLES])

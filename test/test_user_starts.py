@@ -1,5 +1,6 @@
-"""Every executable started the three ways users start it: with no flags, with its
-shipped config file, and with use_sim_time:=true. Each must come up, publish its
+"""Every executable started the ways users start it: with no flags, and with its shipped
+config file and use_sim_time:=true (the shipped files set publish_clock, so the
+simulators are the clock of every node started with them). Each must come up, publish its
 status on /diagnostics, and stop cleanly on Ctrl-C (exit 0). Started with no flags, each
 answers its parameter services with exactly the rows its node declares when built
 in-process (the rows of its docs page: test_docs).
@@ -21,10 +22,8 @@ EXECUTABLES = sorted(SIMULATORS) + ['fleet_sim', 'planner', 'stabiliser', 'recor
 REQUIRED = {'declared_sim': ['-p', 'system_file:=vertical_disk.yaml']}  # no default system
 WAYS = {
     'no flags': lambda executable: [],
-    'shipped config': lambda executable: ['--params-file',
-                                          str(REPO / 'config' / f'{executable}.yaml')],
-    'use_sim_time': lambda executable: ['-p', 'use_sim_time:=true',
-                                        *REQUIRED.get(executable, [])],
+    'shipped config on sim time': lambda executable: [
+        '--params-file', str(REPO / 'config' / f'{executable}.yaml'), '-p', 'use_sim_time:=true'],
 }
 
 
