@@ -30,6 +30,27 @@ os.environ.setdefault('NH_SIM_COMPILE', '0')
 
 import pytest  # noqa: E402
 
+# The modules that keep a worker longest (worker seconds of a full run, 25 Dec), handed out
+# first: xdist gives whole modules (--dist loadfile) to the workers as they free up, in
+# collection order (--no-loadscope-reorder; its default sorts them by number of tests,
+# which put these few long tests last and left one worker running them alone at the end).
+# The rest keep pytest-randomly's order. Order only: a stale list costs time, no result.
+LONGEST_FIRST = (
+    'test_planner.py', 'test_gait_planner.py', 'test_compiled.py', 'test_composition.py',
+    'test_stabiliser.py', 'test_car_planner.py', 'test_fuzz.py', 'test_user_starts.py',
+    'test_outputs_over_topics.py', 'test_docs.py', 'test_declared_sim.py',
+    'test_trailer_planner.py', 'test_plant_parameters.py', 'test_bicycle_compiled.py',
+    'test_bicycle.py', 'test_bicycle_heading.py', 'test_declared.py', 'test_disk_sim.py',
+    'test_effort_plans.py', 'test_system_file_mechanics.py', 'test_bicycle_free_running.py')
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(items):
+    """The longest modules first (a stable sort: within them, and among the others, the
+    shuffled order stays)."""
+    rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))
+
 
 @pytest.fixture
 def ros_context():
