@@ -88,6 +88,8 @@ MALFORMED = {
         5, '  m: {symbol: J, default: 0.1, range: [0.01, 1.0], unit: kg m^2}', 5, 'already'),
     'unknown key': (7, 'potentail: 0', 7, "unknown key 'potentail'"),
     'pose not a coordinate': (15, 'odometry: {x: x, y: y, yaw: theta}', 15, 'not a coordinate'),
+    'pose negated twice': (15, 'odometry: {x: x, y: --y, yaw: phi}', 15, "'-y' is not a"),
+    'a joint negated': (16, 'joints: {heading: -phi}', 16, "'-phi' is not a coordinate"),
     'default outside the range': (
         4, '  mass: {symbol: m, default: 100.0, range: [0.1, 10.0], unit: kg}', 4, 'outside'),
     'kinematic speed reads a velocity': (18, '  v: linear_x + x_dot', 18, 'cmd_vel fields'),

@@ -10,6 +10,7 @@ stepped in lock-step is the in-process model.
 """
 
 import dataclasses
+import math
 import os
 import re
 from pathlib import Path
@@ -77,10 +78,16 @@ def test_the_example_file_declares_bicycle_sims_bicycle():
 def test_its_equations_are_bicycle_sims_at_random_states(bicycle_file):
     """The rates, the energy, C(q) and the outputs' joints at 20 random states and inputs
     equal WhippleBicycle's (to 1e-12 relative: the same declaration, derived apart); the
-    pitch is on the holonomic root (the front contact's height below 1e-14 m)."""
+    pitch is on the holonomic root (the front contact's height below 1e-14 m); the odometry
+    is bicycle_sim's REP-103 contact point (x, y) and heading −ψ (the file's ``-y``,
+    ``-yaw``), exactly."""
     ours, theirs = bicycle_file(), WhippleBicycle()
     worst = 0.0
     for x, u in random_states(20):
+        mine, sims = ours.outputs(x), theirs.outputs(x)
+        assert tuple(mine.position[:2]) == tuple(sims.position[:2])
+        w, _, _, z = mine.orientation
+        assert 2.0 * math.atan2(z, w) == pytest.approx(-ours.coordinates(x)[2], abs=1e-15)
         a, b = np.array(ours.rates(x, u)), np.array(theirs.rates(x, u))
         q = ours.coordinates(x)
         worst = max(worst, float(np.max(np.abs(a - b) / (1 + np.abs(b)))),

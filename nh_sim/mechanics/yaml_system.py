@@ -80,7 +80,7 @@ class SystemFile:
     path: str
     text: str
     declaration: Declaration
-    pose: tuple[tuple[str, str], ...]  # (pose field x | y | yaw, coordinate)
+    pose: tuple[tuple[str, str, int], ...]  # (pose field x | y | yaw, coordinate, sign ±1)
     joints: tuple[tuple[str, str], ...]  # (joint name, coordinate)
     kinematic: tuple[tuple[str, str], ...]  # (speed, its value from the twist); () if none
     modes: tuple[str, ...]
@@ -91,6 +91,14 @@ class SystemFile:
         """The cmd_vel fields the kinematic map reads, in the order of TWIST_SYMBOLS."""
         used = set().union(*(identifiers(text) for _, text in self.kinematic))
         return tuple(field for symbol, field in TWIST_SYMBOLS.items() if symbol in used)
+
+    def pose_of(self, at: dict, fields=POSE_FIELDS) -> list:
+        """(value, rate) of each pose field, from ``at`` {coordinate: (value, rate)}: its
+        coordinate's, negated where the file says ``-name`` (a frame with z down, as the
+        bicycle's, published with z up: REP-103); (0, 0) for a field the file leaves out."""
+        pose = {field: (coordinate, sign) for field, coordinate, sign in self.pose}
+        return [(pose[f][1] * at[pose[f][0]][0], pose[f][1] * at[pose[f][0]][1])
+                if f in pose else (0, 0) for f in fields]
 
     def line(self, section: str, key=None) -> int:
         return self.lines.get((section, key), self.lines.get((section, None), 1))
@@ -369,7 +377,7 @@ def load(path, reserved_parameters=()) -> SystemFile:
         declaration = Declaration(**fields, prescribed=_prescribed(
             path, reader, named_expressions, coordinates, speeds, inputs))
 
-    def coordinate_map(key, what, allowed=None):
+    def coordinate_map(key, what, allowed=None, signed=False):
         result = []
         for entry, key_node, value in items(key, key):
             if allowed is not None and entry not in allowed:
@@ -377,13 +385,16 @@ def load(path, reserved_parameters=()) -> SystemFile:
             if allowed is None:
                 reader.name(key_node, what)
             coordinate = reader.scalar(value, f'the coordinate of {what} {entry}')
+            sign = -1 if signed and coordinate.startswith('-') else 1
+            coordinate = coordinate[1:] if sign < 0 else coordinate
             if coordinate not in coordinates:
                 reader.fail(value, f'{what} {entry}: {coordinate!r} is not a coordinate '
-                            f'{coordinates}')
-            result.append((entry, coordinate))
+                            f'{coordinates}' + (', or one negated (-name)' if signed else ''))
+            result.append((entry, coordinate) + ((sign,) if signed else ()))
         return tuple(result)
 
-    pose = coordinate_map('odometry', 'pose field', ('x', 'y') if attitudes else POSE_FIELDS)
+    pose = coordinate_map('odometry', 'pose field', ('x', 'y') if attitudes else POSE_FIELDS,
+                          signed=True)
     joints = coordinate_map('joints', 'joint')
     kinematic = named_expressions('kinematic', 'a kinematic speed')
     speed_names = [s for s, _ in speeds]
@@ -783,8 +794,7 @@ def source(system: SystemFile, origin: str) -> str:
                 return
         tidy = lambda e: simplified(e, eq.speeds)  # noqa: E731
         at = {c: (q, rate) for c, q, rate in zip(d.coordinates, eq.q, eq.velocity)}
-        pose = dict(system.pose)
-        x, y, yaw = (at[pose[f]] if f in pose else (0, 0) for f in POSE_FIELDS)
+        x, y, yaw = system.pose_of(at)
         c, s = sp.cos(yaw[0]), sp.sin(yaw[0])
         twist = [x[1] * c + y[1] * s, -x[1] * s + y[1] * c, yaw[1]]  # body frame
         joints = [at[coordinate] for _, coordinate in system.joints]
@@ -833,8 +843,7 @@ def _hamel_closures(system: SystemFile, module) -> None:
         a.entries, a.matrix_of(eq.q[start:start + 4]))}
     velocity = dict(zip(eq.velocities, (e.xreplace(on_quaternion) for e in eq.on_chart)))
     at = {c: (q, rate) for c, q, rate in zip(d.coordinates, eq.q, eq.velocity)}
-    pose = dict(system.pose)
-    position = [at[pose[f]] if f in pose else (0, 0) for f in ('x', 'y')]
+    position = system.pose_of(at, ('x', 'y'))
     angular = sp.Matrix([velocity[sp.Symbol(n, real=True)] for n in attitude.velocities])
     if attitude.frame == 'spatial':
         angular = matrix.T * angular

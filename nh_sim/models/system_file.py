@@ -337,9 +337,7 @@ class BodiesFileModel(BodiesModel):
         q = self.coordinates(x)
         q_dot, _ = self.velocities(q, np.asarray(x[n:], dtype=float))
         at = {c: (q[i], q_dot[i]) for i, c in enumerate(self.declaration.coordinates)}
-        pose = dict(self.system.pose)
-        (px, vx), (py, vy), (yaw, yaw_rate) = (at[pose[f]] if f in pose else (0.0, 0.0)
-                                               for f in ('x', 'y', 'yaw'))
+        (px, vx), (py, vy), (yaw, yaw_rate) = self.system.pose_of(at)
         c, s = math.cos(yaw), math.sin(yaw)
         joints = [at[coordinate] for _, coordinate in self.system.joints]
         return planar_outputs(px, py, yaw, c * vx + s * vy, -s * vx + c * vy, yaw_rate,
