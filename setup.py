@@ -21,6 +21,10 @@ setup(
     name=package_name,
     version='0.1.0',
     packages=find_packages(exclude=['test', 'bench']),
+    # the packages' root said outright: an editable install (./dev) is then a .pth file to
+    # the checkout, without setuptools' 'Editable installation' notice about folders
+    # named like the package (its meta-path finder, chosen when the root is implicit)
+    package_dir={'': '.'},
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),

@@ -210,15 +210,20 @@ def test_pip_puts_the_executables_where_the_docs_say(tmp_path):
     """A plain pip install (no dependencies: only nh_sim's own files, from a copy of the
     sources, as pip builds in the tree) puts every console script in <prefix>/bin and the
     shipped files in <prefix>/share/nh_sim; the editable install ./dev made has them in
-    the venv's bin."""
+    the venv's bin. Neither a plain nor an editable install prints a setuptools warning."""
     source, prefix = tmp_path / 'nh_sim', tmp_path / 'prefix'
     shutil.copytree(REPO, source, ignore=shutil.ignore_patterns(
         '.*', 'build', 'install', 'log', '_build', '*.egg-info', '__pycache__'))
-    # --ignore-installed: beside, never in place of, the editable install this venv runs
-    run = subprocess.run([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps',
-                          '--ignore-installed', '--prefix', str(prefix), str(source)],
-                         capture_output=True, text=True, timeout=300, cwd=tmp_path)
-    assert run.returncode == 0, run.stderr[-3000:]
+    for editable in ('-e', None):
+        # --ignore-installed: beside, never in place of, the editable install this venv runs
+        run = subprocess.run([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps',
+                              '--ignore-installed', '--prefix', str(prefix),
+                              *filter(None, [editable]), str(source)],
+                             capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        assert run.returncode == 0, run.stderr[-3000:]
+        warned = [line for line in (run.stdout + run.stderr).splitlines()
+                  if re.search('setuptools|BuildBackendWarning|Deprecat', line)]
+        assert not warned, (editable, warned)
     for executable in interface.executables():
         assert (prefix / 'bin' / executable).exists(), executable
         assert (Path(sys.executable).parent / executable).exists(), executable
