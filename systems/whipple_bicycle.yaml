@@ -98,6 +98,8 @@ inputs:                              # the paper's lean and steer torques; the p
   lean: roll_dot
   steer: steer_dot
   pedal: rear_wheel_dot
+steady:                              # upright straight running at the forward speed v
+  upright: {speed: v, rates: {rear_wheel: v/rR}, perturbed: [roll, steer]}
 odometry: {x: x, y: -y, yaw: -yaw}   # the rear contact and the heading, REP-103 (z up: the
                                      # paper's y and yaw negated, as bicycle_sim's)
 joints: {steer: steer, rear_wheel: rear_wheel, front_wheel: front_wheel, roll: roll,

@@ -67,7 +67,7 @@ def test_the_example_file_declares_bicycle_sims_bicycle():
     file's own)."""
     d = load(FILE).declaration
     for field in dataclasses.fields(d):
-        if field.name in ('title', 'steady'):
+        if field.name == 'title':
             continue
         ours, theirs = getattr(d, field.name), getattr(WHIPPLE_BICYCLE, field.name)
         if field.name == 'parameters':
@@ -206,6 +206,7 @@ def edited(tmp_path, old, new, name='bodies.yaml'):
 DEEP = '-(' * 120 + 'yaw' + ')' * 120
 REAR_WHEEL = '  rear_wheel: {frame: rear_wheel, mass_centre: rear_centre, mass: mR,'
 LEANED = 'leaned: {parent: ground, rotations: [[z, yaw], [x, roll]]}'
+UPRIGHT = 'upright: {speed: v, rates: {rear_wheel: v/rR}, perturbed: [roll, steer]}'
 REAR_INERTIA = 'inertia: [IBxx, IByy, IBzz, 0, 0, IBxz]'
 
 
@@ -247,6 +248,16 @@ REAR_INERTIA = 'inertia: [IBxx, IByy, IBzz, 0, 0, IBxz]'
     ('speeds:  ', 'holonomic: {pitch: pitch}\nspeeds:  ', 'fixed by two constraints'),
     ('speeds:  ', 'holonomic: {tilt: roll}\nspeeds:  ', "'tilt' is not a coordinate"),
     ('speeds:  ', 'holonomic: {steer: "__import__(\'os\')"}\nspeeds:  ',
+     "the name '__import__' (names beginning with _ are reserved)"),
+    # steady motions
+    (UPRIGHT, UPRIGHT.replace('perturbed', 'perturbd'), "unknown field 'perturbd'"),
+    (UPRIGHT, UPRIGHT.replace('rear_wheel:', 'rear_hub:'), "'rear_hub' is not a coordinate"),
+    (UPRIGHT, UPRIGHT.replace('[roll, steer]', '[roll, roll]'), "'roll' is not a coordinate "
+     '(once)'),
+    (UPRIGHT, UPRIGHT.replace('[roll, steer]', '[]'), 'at least one perturbed coordinate'),
+    (UPRIGHT, UPRIGHT.replace('speed: v', 'speed: __class__'), 'not a usable name'),
+    (UPRIGHT, UPRIGHT.replace('speed: v', 'speed: rR'), "'rR' is already a name in parameters"),
+    (UPRIGHT, UPRIGHT.replace('v/rR', '"__import__(\'os\')"'),
      "the name '__import__' (names beginning with _ are reserved)"),
 ])
 def test_a_hostile_bodies_file_is_refused_on_load_naming_the_reason(tmp_path, old, new, words):
@@ -290,6 +301,8 @@ def test_a_file_without_bodies_is_refused(tmp_path):
     # the front centre 1 cm from the rear one, 5 cm lower than its radius needs: no pitch
     ('front_centre: {base: steer_axis, offset: [-c, 0, -rF]',
      'front_centre: {base: rear_centre, offset: [0.01, 0, 0]', 'cannot touch the ground'),
+    (UPRIGHT, UPRIGHT.replace('v/rR', 'v/rR + roll'), 'write it in the parameters and its '
+     'speed v'),
 ])
 def test_a_body_that_is_not_one_is_refused_before_deriving(tmp_path, old, new, words):
     """check() (sympy reads the expressions; nothing is derived before these refusals)."""
@@ -307,13 +320,14 @@ atoms = st.sampled_from(['yaw', 'rR', '1', '__class__', 'ground', 'origin', 'y',
 junk = st.recursive(atoms, lambda inner: st.one_of(
     st.lists(inner, max_size=4), st.dictionaries(st.sampled_from(
         ['parent', 'rotations', 'base', 'offset', 'frame', 'mass', 'inertia', 'body', 'axle',
-         'radius', 'dependent', '__init__', 'x']), inner, max_size=4)), max_leaves=10)
+         'radius', 'dependent', 'speed', 'rates', 'perturbed', '__init__', 'x']), inner,
+        max_size=4)), max_leaves=10)
 
 
 @settings(max_examples=60, derandomize=True, deadline=None,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 @given(st.dictionaries(st.sampled_from(['gravity', 'frames', 'points', 'bodies', 'wheels',
-                                        'holonomic']), junk, min_size=1, max_size=2))
+                                        'holonomic', 'steady']), junk, min_size=1, max_size=2))
 def test_any_bodies_sections_are_loaded_or_refused_and_never_run(tmp_path, changes):
     path = tmp_path / 'bodies.yaml'
     path.write_text(yaml.safe_dump({**BODY_SECTIONS, **changes}, allow_unicode=True))

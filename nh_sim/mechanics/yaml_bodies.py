@@ -16,6 +16,8 @@ A file with the section ``bodies`` declares its system as the drawing of
       - {body: disk, centre: centre, axle: y, radius: r, dependent: pitch}
     holonomic: {z: z - h*cos(roll)}       # further f(q) = 0, each with the coordinate it fixes
     speeds: {roll_rate: roll_dot}         # the state's speeds: coordinates' rates
+    steady:                               # steady motions to linearise about (optional)
+      rolling: {speed: v, rates: {spin: v/r}, perturbed: [roll]}
 
 Every expression goes through the whitelist of :mod:`nh_sim.mechanics.expressions`
 (nothing in a file is run); every name is checked against the file's own frames,
@@ -32,9 +34,9 @@ from __future__ import annotations
 import yaml
 
 from nh_sim.mechanics.bodies import AXES, GROUND, ORIGIN, Body, BodiesDeclaration, Frame, \
-    Point, Wheel
+    Point, Steady, Wheel
 
-KEYS = ('gravity', 'frames', 'points', 'bodies', 'wheels', 'holonomic')
+KEYS = ('gravity', 'frames', 'points', 'bodies', 'wheels', 'holonomic', 'steady')
 # the sections of an energy declaration, which the bodies replace (or do not offer)
 REPLACED = ('kinetic', 'potential', 'dissipation', 'constraints', 'kinematic', 'prescribed',
             'attitudes', 'kept')
@@ -42,6 +44,7 @@ FRAME_KEYS = ('parent', 'rotations')
 POINT_KEYS = ('base', 'offset', 'frame')
 BODY_KEYS = ('frame', 'mass_centre', 'mass', 'inertia', 'inertia_frame')
 WHEEL_KEYS = ('body', 'centre', 'axle', 'radius', 'dependent')
+STEADY_KEYS = ('speed', 'rates', 'perturbed', 'coordinates')
 INERTIA = ('xx', 'yy', 'zz', 'xy', 'yz', 'zx')
 MAX_ENTRIES = 64  # frames, points, bodies, wheels: each a bounded share of the derivation
 MAX_ROTATIONS = 8  # per frame
@@ -204,7 +207,40 @@ def declaration(reader, sections, name, title, coordinates, parameters, speeds, 
         name=name, title=title, coordinates=tuple(coordinates), parameters=tuple(parameters),
         frames=tuple(frames), points=tuple(points), bodies=tuple(bodies), speeds=speeds,
         gravity=gravity, wheels=tuple(wheels), holonomic=tuple(holonomic), inputs=inputs,
-        definitions=definitions)
+        definitions=definitions, steady=_steady(reader, sections, coordinates))
+
+
+def _steady(reader, sections, coordinates) -> tuple[Steady, ...]:
+    """The section ``steady``: each motion's speed (a name of its own), the rates of the
+    coordinates it moves (expressions of the speed and the parameters, checked by
+    :func:`check`), the perturbed coordinates and the coordinates it holds away from 0."""
+    motions = []
+    for entry, _, node in _entries(reader, sections, 'steady'):
+        what = f'steady motion {entry}'
+        fields = _fields(reader, node, what, STEADY_KEYS, STEADY_KEYS[:3])
+        speed = reader.name(fields['speed'], f'the speed of {what}')
+
+        def mapping(key):
+            result = []
+            for coordinate, key_node, value in (reader.mapping(fields[key], f'the {key} of '
+                                                               f'{what}') if key in fields else []):
+                _known(reader, key_node, f'the {key} of {what}', coordinate, coordinates,
+                       'coordinate')
+                result.append((coordinate, reader.expression(
+                    value, f'the {key} of {what}: {coordinate}', 'steady', entry)))
+            return tuple(result)
+
+        perturbed = []
+        for item in reader.sequence(fields['perturbed'], f'the perturbed coordinates of {what}'):
+            coordinate = reader.scalar(item, f'a perturbed coordinate of {what}')
+            _known(reader, item, f'the perturbed coordinates of {what}', coordinate,
+                   [c for c in coordinates if c not in perturbed], 'coordinate (once)')
+            perturbed.append(coordinate)
+        if not perturbed:
+            reader.fail(fields['perturbed'], f'{what}: at least one perturbed coordinate')
+        motions.append(Steady(entry, speed, mapping('rates'), tuple(perturbed),
+                              mapping('coordinates')))
+    return tuple(motions)
 
 
 # --- checking (sympy) -----------------------------------------------------------------
@@ -224,7 +260,7 @@ def check(system) -> None:
     from nh_sim.mechanics.derive_bodies import Kinematics
 
     d = system.declaration
-    parse, symbols = parser(d, real=False)
+    parse, symbols = parser(d, extra=[m.speed for m in d.steady], real=False)
     q = {symbols[c] for c in d.coordinates}
     q_dot = {symbols[v] for v in d.velocities}
     parameters = {symbols[p.symbol] for p in d.parameters}
@@ -232,7 +268,10 @@ def check(system) -> None:
     allowed = {'configuration': (q | parameters, 'the coordinates and the parameters'),
                'constant': (parameters, 'the parameters alone'),
                'input': (q | q_dot | parameters, 'the coordinates, the velocities and the '
-                         'parameters')}
+                         'parameters'),
+               **{('speed', m.speed): (parameters | {symbols[m.speed]},
+                                       f'the parameters and its speed {m.speed}')
+                  for m in d.steady}}
     texts = [*(('frames', f.name, f'frame {f.name}', 'configuration', t) for f in d.frames
                for axis, angle in f.rotations
                for t in ((angle,) + (axis if not isinstance(axis, str) else ()))),
@@ -247,7 +286,9 @@ def check(system) -> None:
              *(('holonomic', n, f'the holonomic constraint on {n}', 'configuration', t)
                for n, t in d.holonomic),
              *(('gravity', None, 'the gravity', 'constant', t) for t in d.gravity),
-             *(('inputs', n, f'the input {n}', 'input', t) for n, t in d.inputs)]
+             *(('inputs', n, f'the input {n}', 'input', t) for n, t in d.inputs),
+             *(('steady', m.name, f'the steady motion {m.name} ({c})', ('speed', m.speed), t)
+               for m in d.steady for c, t in (*m.rates, *m.coordinates))]
     values = {}
     for section, key, what, kind, text in texts:
         try:

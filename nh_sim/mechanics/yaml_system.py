@@ -497,6 +497,9 @@ def _check_names(system: SystemFile) -> None:
         claim(f'u_{name}', 'inputs', name)
     for name, _ in d.definitions:
         claim(name, 'definitions', name)
+    for motion in getattr(d, 'steady', ()):  # steady motions may share their speed's name
+        if not seen.get(motion.speed, '').startswith('a name in steady'):
+            claim(motion.speed, 'steady', motion.name)
     for p in d.parameters:  # the generated factories take the run-time names as arguments
         if p.name != p.symbol and p.name in seen:
             raise system.error('parameters', p.name, f'the parameter name {p.name!r} is '
