@@ -23,6 +23,7 @@ import numpy as np
 
 from nh_sim.mechanics.systems import WHIPPLE_BICYCLE
 from nh_sim.models.generated import whipple_bicycle_linear as _generated
+from nh_sim.models.steady_linear import SteadyLinear
 
 PARAMETERS = WHIPPLE_BICYCLE.parameters
 DEFAULTS = {p.name: p.default for p in PARAMETERS}
@@ -82,8 +83,9 @@ def problem(values: Mapping[str, float]) -> str | None:
     return None
 
 
-class LinearBicycle:
-    """The benchmark bicycle's linearised equations at one parameter set (validated)."""
+class LinearBicycle(SteadyLinear):
+    """The benchmark bicycle's linearised equations at one parameter set (validated); its
+    state x = (φ, δ, φ', δ'), its inputs f = (Tφ, Tδ)."""
 
     def __init__(self, **values: float) -> None:
         unknown = sorted(set(values) - set(DEFAULTS))
@@ -93,23 +95,10 @@ class LinearBicycle:
         reason = problem(self.parameters)
         if reason is not None:
             raise ValueError(reason)
-        matrices = _generated.upright(**self.parameters)
-        self.M, self.C1, self.K0, self.K2, self.F = (np.array(m, dtype=float) for m in matrices)
-        self.F = self.F[:, :2]  # the lean and steer torques (the pedal does no work here)
-        self.gravity = float(self.parameters['gravity'])
-
-    def state_matrices(self, v: float) -> tuple[np.ndarray, np.ndarray]:
-        """(A, B) of x' = A x + B f, x = (φ, δ, φ', δ')."""
-        inverse = np.linalg.inv(self.M)
-        a = np.zeros((4, 4))
-        a[:2, 2:] = np.eye(2)
-        a[2:, :2] = -inverse @ (self.gravity * self.K0 + v * v * self.K2)
-        a[2:, 2:] = -inverse @ (v * self.C1)
-        b = np.vstack([np.zeros((2, 2)), inverse @ self.F])
-        return a, b
-
-    def eigenvalues(self, v: float) -> np.ndarray:
-        return np.linalg.eigvals(self.state_matrices(v)[0])
+        m, c1, k0, k2, f = _generated.upright(**self.parameters)
+        # the lean and steer torques (the pedal does no work here)
+        super().__init__(m, c1, k0, k2, np.array(f, dtype=float)[:, :2],
+                         self.parameters['gravity'])
 
     def characteristic(self, v: float) -> tuple[float, float, float, float, float]:
         """(a4, a3, a2, a1, a0) of det(M s² + v C1 s + g K0 + v² K2)."""
@@ -128,11 +117,8 @@ class LinearBicycle:
         """[(speed, kind)]: where an eigenvalue's real part changes sign on ``speeds``,
         kind 'weave' (a complex pair) or 'capsize' (a real eigenvalue), refined by brentq."""
         from scipy.optimize import brentq  # here: importing scipy.optimize costs every start 0.5 s
-        largest = [max(self.eigenvalues(v).real) for v in speeds]
         found = []
-        for a, b, fa, fb in zip(speeds[:-1], speeds[1:], largest[:-1], largest[1:]):
-            if (fa < 0) == (fb < 0):
-                continue
+        for (a, fa), (b, fb) in self.brackets(speeds):
             near = self.eigenvalues(a if abs(fa) < abs(fb) else b)
             crossing = near[np.argmin(abs(near.real))]
             if abs(crossing.imag) > 0:
