@@ -1,24 +1,31 @@
-"""nh_sim's stepping beside its peers, on the same systems from the same states (issue 29).
+"""nh_sim's stepping beside its peers, on the same systems from the same states (issues 29, 31).
 
-For each system, 10 s of free motion from its shipped config's initial state, by:
+For each system, free motion from its shipped config's initial state (10 s; the Whipple
+bicycle 2 s: 5 m/s, a 0.05 rad roll), by:
 - nh_sim, ``Simulation`` RK4 at 1 ms a publish period an ``advance`` (as the node steps),
-  interpreted and compiled (nh_sim.compiled);
+  interpreted and compiled (nh_sim.compiled); the bicycle's Simulation does not compile
+  (bench stepping), so its compiled row is the RK4 loop below over its rates compiled by
+  numba (``WhippleBicycle.compiled_rates``; compiling excluded);
 - sympy ``lambdify`` (``math``, ``cse=True``: without it the rattleback's expressions do
   not compile in 10 minutes) of the same derived equations (nh_sim.mechanics.derive) in an
-  RK4 loop at 1 ms, both compiled by numba (``njit``; compiling excluded);
+  RK4 loop at 1 ms, both compiled by numba (``njit``; compiling excluded); not the
+  bicycle's (its rates are linear solves at run time, not closed forms);
 - where the shipped integrator is not RK4 (the rattleback's DOP853), nh_sim compiled
   with it, the shipped tolerance;
-- PyDy 0.9.4 (the cart–pendulum only: the system written in sympy.physics.mechanics,
-  ``KanesMethod``, the Cython right-hand side of ``generate_ode_function``) in an RK4
-  loop at 1 ms on numpy arrays, the way a PyDy user steps it; skipped, with the
-  reason, where PyDy or Cython does not import (a bench-only dependency: ``pip install
-  pydy==0.9.4 cython``, a C compiler);
+- PyDy 0.9.4 (the cart–pendulum and the bicycle, each written in sympy.physics.mechanics
+  apart from nh_sim's declaration, ``KanesMethod``, the Cython right-hand side of
+  ``generate_ode_function``; the bicycle in bench/pydy_bicycle.py) in an RK4 loop at 1 ms
+  on numpy arrays, the way a PyDy user steps it; skipped, with the reason, where PyDy or
+  Cython does not import (a bench-only dependency: ``pip install pydy==0.9.4 cython``, a
+  C compiler);
 - scipy ``solve_ivp`` (DOP853, rtol = atol = 1e-10) on nh_sim's generated rates.
 Each reports RK4 steps (or rate evaluations / 4, for solve_ivp) per CPU second, the least
 time of 3 runs, and the final state's largest difference to nh_sim's interpreted RK4 (the
-same method and step: rounding only, or solve_ivp's and RK4's errors).
+same method and step: rounding only, or solve_ivp's and RK4's errors). PyDy's bicycle is
+an independent derivation of nh_sim's: its difference is the oracle, given below the
+table component by component with its pitch's drift off the holonomic constraint.
 
-    ./dev bench peers [cart_pendulum_sim|rattleback_sim ...]
+    ./dev bench peers [cart_pendulum_sim|rattleback_sim|bicycle_sim ...]
 """
 
 from __future__ import annotations
@@ -37,11 +44,16 @@ from scipy.integrate import solve_ivp
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
 from shipped import shipped_simulation  # noqa: E402
 
-DT, DURATION, PERIOD = 1e-3, 10.0, 20  # s, s, steps an advance (50 Hz)
-STEPS = round(DURATION / DT)
+DT, PERIOD = 1e-3, 20  # s, steps an advance (50 Hz)
+DURATIONS = {'cart_pendulum_sim': 10.0, 'rattleback_sim': 10.0, 'bicycle_sim': 2.0}  # s
 REPEATS = 3
 clock = time.process_time
 DECLARATIONS = {'cart_pendulum_sim': 'CART_PENDULUM', 'rattleback_sim': 'RATTLEBACK'}
+
+
+def steps(executable: str) -> int:
+    """RK4 steps of DT over the system's duration."""
+    return round(DURATIONS[executable] / DT)
 
 
 def nh_sim(executable: str, compile_: bool, shipped: bool = False):
@@ -55,7 +67,7 @@ def nh_sim(executable: str, compile_: bool, shipped: bool = False):
         if compile_:
             sim.compile()
         start = clock()
-        for _ in range(round(DURATION / (period * sim.dt))):
+        for _ in range(round(DURATIONS[executable] / (period * sim.dt))):
             sim.advance(period)
         run.excluded = start  # (compiling: not timed)
         return sim.state
@@ -108,7 +120,23 @@ def lambdified(executable: str):
 
     def run():
         run.excluded = clock()
-        return loop(x0, p, STEPS)
+        return loop(x0, p, steps(executable))
+    return run
+
+
+def rk4(f, x0, count: int, out=np.asarray):
+    """The run of ``count`` RK4 steps of DT of x' = f(x) from x0 in a Python loop on numpy
+    arrays (the way a PyDy user steps its right-hand side); ``out`` of the last state."""
+    def run():
+        run.excluded = clock()
+        x = np.array(x0, dtype=float)
+        for _ in range(count):
+            k1 = f(x)
+            k2 = f(x + 0.5 * DT * k1)
+            k3 = f(x + 0.5 * DT * k2)
+            k4 = f(x + DT * k3)
+            x = x + DT / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        return out(x)
     return run
 
 
@@ -136,18 +164,58 @@ def pydy_cart_pendulum():
                                 mass_matrix=kane.mass_matrix_full, specifieds=[force],
                                 generator='cython')
     sim = shipped_simulation('cart_pendulum_sim')
-    p, r, x0 = np.array(sim.model.declared_values()), np.zeros(1), sim.state
+    p, r = np.array(sim.model.declared_values()), np.zeros(1)
+    return rk4(lambda x: rhs(x, 0.0, r, p), sim.state, steps('cart_pendulum_sim'))
 
-    def run():
-        run.excluded = clock()
-        x, t = x0.copy(), 0.0
-        for _ in range(STEPS):
-            k1 = rhs(x, t, r, p)
-            k2 = rhs(x + 0.5 * DT * k1, t, r, p)
-            k3 = rhs(x + 0.5 * DT * k2, t, r, p)
-            k4 = rhs(x + DT * k3, t, r, p)
-            x = x + DT / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-        return x
+
+def bicycle_on_constraints(model):
+    """nh_sim's bicycle state with its pitch on the holonomic constraint."""
+    return lambda x: np.concatenate((model.coordinates(x), x[8:]))
+
+
+def compiled_bicycle():
+    """nh_sim's bicycle rates compiled by numba (compiled before timing) in :func:`rk4`."""
+    os.environ['NH_SIM_COMPILE'] = '1'
+    sim = shipped_simulation('bicycle_sim')
+    rates, u = sim.model.compiled_rates(), np.zeros(3)
+    rates(sim.state, u)
+    return rk4(lambda x: rates(x, u), sim.state, steps('bicycle_sim'),
+               out=bicycle_on_constraints(sim.model))
+
+
+def pydy_bicycle():
+    """The bicycle of bench/pydy_bicycle.py (PyDy's Cython right-hand side) in
+    :func:`rk4` from the shipped state, mapped to and from nh_sim's; its ``note``: the
+    differences to nh_sim at the start (the rates) and at the end, component by
+    component, and its integrated pitch off the constraint."""
+    import pydy_bicycle as pb
+    from nh_sim.mechanics.systems import WHIPPLE_BICYCLE
+    from nh_sim.models.bicycle_pitch import PitchSolver
+    sim = shipped_simulation('bicycle_sim')
+    model = sim.model
+    rhs = pb.rhs()
+    p = np.array(pb.moore_constants(
+        {q.symbol: getattr(model, q.name) for q in WHIPPLE_BICYCLE.parameters}))
+    x0 = pb.from_nh_sim(model, sim.state)
+    start = pb.to_nh_sim(model, rhs(x0, 0.0, p)) - np.array(model.rates(sim.state, (0,) * 3))
+    start[4] += model.steer_axis_tilt  # (a rate: to_nh_sim's shift of the pitch undone)
+    # (copied: this form of PyDy's rhs, with coordinate_derivatives, returns the one array
+    # it allocated when generated, overwritten at every call; kept as k1 … k4 they would
+    # all be the last, and RK4 a first-order method: 5e-4 rad off after 2 s)
+    run = rk4(lambda x: rhs(x, 0.0, p).copy(), x0, steps('bicycle_sim'),
+              out=lambda x: pb.to_nh_sim(model, x))
+
+    def note(final, reference):
+        off = np.abs(final - reference)
+        drift = final[4] - model.coordinates(final)[4]
+        height, _ = PitchSolver(**model.parameter_values).residual(final[3], final[5], final[4])
+        return (f'bicycle_sim, PyDy against nh_sim interpreted: rates at the start '
+                f'{np.max(np.abs(start)):.1e} apart (largest); after '
+                f'{DURATIONS["bicycle_sim"]:g} s roll {off[3]:.1e} rad, steer {off[5]:.1e} rad, '
+                f'yaw {off[2]:.1e} rad, rear contact ({off[0]:.1e}, {off[1]:.1e}) m, speeds '
+                f'{np.max(off[8:]):.1e} rad/s; its pitch, integrated, {drift:.1e} rad off '
+                f'the constraint (the front contact {height:.1e} m from the ground)')
+    run.note = note
     return run
 
 
@@ -157,46 +225,59 @@ def scipy_dop853(executable: str):
 
     def run():
         run.excluded = clock()
-        solution = solve_ivp(lambda t, x: rates(x.tolist(), u), (0.0, DURATION), x0,
+        duration = DURATIONS[executable]
+        solution = solve_ivp(lambda t, x: rates(x.tolist(), u), (0.0, duration), x0,
                              method='DOP853', rtol=1e-10, atol=1e-10)
         run.evaluations = solution.nfev
-        return sim.model.constrain('dynamic', DURATION, solution.y[:, -1], sim.command)
+        return sim.model.constrain('dynamic', duration, solution.y[:, -1], sim.command)
     return run
 
 
 def main(argv) -> None:
-    names = argv or list(DECLARATIONS)
+    names = argv or list(DURATIONS)
     print(f'# {platform.node()} {platform.machine()}, Python {platform.python_version()}, '
-          f'load average {os.getloadavg()[0]:.1f}; {DURATION:g} s of free motion, RK4 at '
+          f'load average {os.getloadavg()[0]:.1f}; free motion (s: '
+          f'{", ".join(f"{n} {d:g}" for n, d in DURATIONS.items() if n in names)}), RK4 at '
           f'{DT * 1e3:g} ms unless said; CPU time, the least of {REPEATS}')
     print('| system | stepper | RK4 steps per CPU s | sim s per CPU s | final state: '
           'largest difference to nh_sim interpreted |')
     print('|---|---|---|---|---|')
+    notes = []
     for name in names:
         integrator = shipped_simulation(name).integrator
-        runs = [('nh_sim interpreted', nh_sim(name, False)),
-                ('nh_sim compiled', nh_sim(name, True)),
-                ('sympy lambdify (cse) + numba loop', lambda: lambdified(name))]
+        runs = [('nh_sim interpreted', lambda: nh_sim(name, False))]
+        if name == 'bicycle_sim':  # (its Simulation steps interpreted)
+            runs.append(('nh_sim compiled rates (numba), RK4 loop', compiled_bicycle))
+        else:
+            runs += [('nh_sim compiled', lambda: nh_sim(name, True)),
+                     ('sympy lambdify (cse) + numba loop', lambda: lambdified(name))]
         if integrator != 'rk4':
-            runs.append((f'nh_sim compiled, its shipped {integrator} (steps: not RK4)',
-                         nh_sim(name, True, shipped=True)))
-        if name == 'cart_pendulum_sim':
-            runs.append(('PyDy 0.9.4, Cython rhs, RK4 loop', pydy_cart_pendulum))
+            compiles = name != 'bicycle_sim'
+            runs.append((f'nh_sim {"compiled" if compiles else "interpreted"}, its shipped '
+                         f'{integrator} (steps: not RK4)',
+                         lambda: nh_sim(name, compiles, shipped=True)))
+        pydy = {'cart_pendulum_sim': pydy_cart_pendulum, 'bicycle_sim': pydy_bicycle}
+        if name in pydy:
+            runs.append(('PyDy 0.9.4, Cython rhs, RK4 loop', pydy[name]))
         runs.append(('scipy solve_ivp DOP853 1e-10 (evaluations / 4)',
                      lambda: scipy_dop853(name)))
         reference = None
         for label, make in runs:
             try:
-                run = make if label.startswith('nh_sim') else make()
+                run = make()
             except ImportError as error:
                 print(f'| {name} | {label} | skipped: {error} | | |', flush=True)
                 continue
             seconds, final = timed_after_setup(run)
-            steps = getattr(run, 'evaluations', 4 * STEPS) / 4
+            count = getattr(run, 'evaluations', 4 * steps(name)) / 4
             reference = final if reference is None else reference
-            rate = '' if 'not RK4' in label else f'{steps / seconds:,.0f}'
-            print(f'| {name} | {label} | {rate} | {DURATION / seconds:,.0f} '
+            rate = '' if 'not RK4' in label else f'{count / seconds:,.0f}'
+            print(f'| {name} | {label} | {rate} | {DURATIONS[name] / seconds:,.0f} '
                   f'| {np.max(np.abs(final - reference)):.1e} |', flush=True)
+            if hasattr(run, 'note'):
+                notes.append(run.note(final, reference))
+    for note in notes:
+        print(f'\n{note}')
 
 
 if __name__ == '__main__':
