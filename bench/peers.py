@@ -194,8 +194,8 @@ def pydy_bicycle():
     sim = shipped_simulation('bicycle_sim')
     model = sim.model
     rhs = pb.rhs()
-    p = np.array(pb.moore_constants(
-        {q.symbol: getattr(model, q.name) for q in WHIPPLE_BICYCLE.parameters}))
+    benchmark = {q.symbol: getattr(model, q.name) for q in WHIPPLE_BICYCLE.parameters}
+    p, dtk = np.array(pb.moore_constants(benchmark)), pb.against_dtk(benchmark)
     x0 = pb.from_nh_sim(model, sim.state)
     start = pb.to_nh_sim(model, rhs(x0, 0.0, p)) - np.array(model.rates(sim.state, (0,) * 3))
     start[4] += model.steer_axis_tilt  # (a rate: to_nh_sim's shift of the pitch undone)
@@ -204,6 +204,8 @@ def pydy_bicycle():
     # all be the last, and RK4 a first-order method: 5e-4 rad off after 2 s)
     run = rk4(lambda x: rhs(x, 0.0, p).copy(), x0, steps('bicycle_sim'),
               out=lambda x: pb.to_nh_sim(model, x))
+
+    constants = 'not checked (no dtk)' if dtk is None else f'{dtk:.1e} from dtk\'s'
 
     def note(final, reference):
         off = np.abs(final - reference)
@@ -214,7 +216,8 @@ def pydy_bicycle():
                 f'{DURATIONS["bicycle_sim"]:g} s roll {off[3]:.1e} rad, steer {off[5]:.1e} rad, '
                 f'yaw {off[2]:.1e} rad, rear contact ({off[0]:.1e}, {off[1]:.1e}) m, speeds '
                 f'{np.max(off[8:]):.1e} rad/s; its pitch, integrated, {drift:.1e} rad off '
-                f'the constraint (the front contact {height:.1e} m from the ground)')
+                f'the constraint (the front contact {height:.1e} m from the ground); its '
+                f'constants from Table 1 {constants} (DynamicistToolKit\'s conversion)')
     run.note = note
     return run
 

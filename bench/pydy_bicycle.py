@@ -60,6 +60,23 @@ def moore_constants(p: dict[str, float]) -> list[float]:
             p['mF'], p['IRxx'], p['IRyy'], p['IFxx'], p['IFyy'], *turned('B'), *turned('H')]
 
 
+# DynamicistToolKit's names of CONSTANTS (dtk.bicycle.benchmark_to_moore)
+DTK_NAMES = dict(zip(CONSTANTS, ('rr rf d1 d2 d3 l1 l2 l3 l4 g md mc me mf id11 id22 if11 if22 '
+                                 'ic11 ic22 ic33 ic31 ie11 ie22 ie33 ie31').split()))
+
+
+def against_dtk(p: dict[str, float]) -> float | None:
+    """The largest difference of :func:`moore_constants` to DynamicistToolKit's own
+    conversion (``dtk``, installed with bicycleparameters, the test extra), or None where
+    it does not import."""
+    try:
+        from dtk.bicycle import benchmark_to_moore
+    except ImportError:
+        return None
+    theirs = benchmark_to_moore(p)
+    return max(abs(v - theirs[DTK_NAMES[k]]) for k, v in zip(CONSTANTS, moore_constants(p)))
+
+
 def kanes_method():
     """(KanesMethod with its equations formed, the constants' symbols in CONSTANTS' order).
 
