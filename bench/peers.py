@@ -197,13 +197,12 @@ def pydy_bicycle():
     benchmark = {q.symbol: getattr(model, q.name) for q in WHIPPLE_BICYCLE.parameters}
     p, dtk = np.array(pb.moore_constants(benchmark)), pb.against_dtk(benchmark)
     x0 = pb.from_nh_sim(model, sim.state)
-    start = pb.to_nh_sim(model, rhs(x0, 0.0, p)) - np.array(model.rates(sim.state, (0,) * 3))
-    start[4] += model.steer_axis_tilt  # (a rate: to_nh_sim's shift of the pitch undone)
+    start = pb.to_nh_sim(rhs(x0, 0.0, p), 0.0) - np.array(model.rates(sim.state, (0,) * 3))
     # (copied: this form of PyDy's rhs, with coordinate_derivatives, returns the one array
     # it allocated when generated, overwritten at every call; kept as k1 … k4 they would
     # all be the last, and RK4 a first-order method: 5e-4 rad off after 2 s)
     run = rk4(lambda x: rhs(x, 0.0, p).copy(), x0, steps('bicycle_sim'),
-              out=lambda x: pb.to_nh_sim(model, x))
+              out=lambda x: pb.to_nh_sim(x, model.steer_axis_tilt))
 
     constants = 'not checked (no dtk)' if dtk is None else f'{dtk:.1e} from dtk\'s'
 

@@ -146,7 +146,8 @@ def kanes_method():
 def rhs():
     """(PyDy's Cython right-hand side f(x, t, p), x in the KanesMethod's q and u order:
     (q1, q2, q3, q4, q6, q7, q8, q5, u4, u6, u7, u3, u5, u8)); the user's form of PyDy's
-    bicycle example: the 6 × 6 mass matrix of the speeds solved at every call."""
+    bicycle example: the 6 × 6 mass matrix of the speeds solved at every call. It returns
+    the one array it allocated, overwritten at every call: copy what is kept."""
     from pydy.codegen.ode_function_generators import generate_ode_function
     kane, constants = kanes_method()
     derivatives = sp.Matrix([kane.kindiffdict()[q.diff()] for q in kane.q])
@@ -166,8 +167,8 @@ def from_nh_sim(model, x) -> np.ndarray:
                      q_dot[3], -q_dot[6], q_dot[5], q_dot[2], q_dot[4], -q_dot[7]])
 
 
-def to_nh_sim(model, state) -> np.ndarray:
+def to_nh_sim(state, tilt: float) -> np.ndarray:
     """nh_sim's state of PyDy's ``state`` (the inverse of :func:`from_nh_sim`; the pitch as
-    integrated)."""
+    integrated), the steer axis tilted ``tilt`` (λ; 0 maps the rates of a state)."""
     q1, q2, q3, q4, q6, q7, q8, q5, u4, u6, u7 = state[:11]
-    return np.array([q1, q2, q3, q4, q5 - model.steer_axis_tilt, q7, -q6, -q8, u4, u7, -u6])
+    return np.array([q1, q2, q3, q4, q5 - tilt, q7, -q6, -q8, u4, u7, -u6])
