@@ -29,6 +29,7 @@ HEADING = 0.5  # rad: the commanded change, REP-103 (to the left)
 COMMAND_AT = 8.0  # s of stamp: the roll has settled by then
 SETTLED = 14.0  # s after the command: reached by then
 RUNS = {2.0: '/test_heading_slow', 8.0: '/test_heading_fast'}  # outside the self-stable band
+HELD = 3  # joint_states in a row at one stamp: the paused simulator holds
 
 
 def upright(speed, roll=0.0):
@@ -82,7 +83,7 @@ def test_the_stabiliser_balances_then_follows_a_commanded_heading_in_lock_step(
         stabilisers, probe):
     """Lock-step over topics (each measurement answered before the next step) from a
     0.1 rad roll: |roll| < 1e-3 rad from 6 s to the command (sent on heading_cmd once a
-    stamp ≥ 8 s is seen); the odom's yaw within 0.01 rad of 0.5 rad and |roll| < 0.01 rad
+    stamp ≥ 8 s is seen, the simulator paused until the stabiliser has it); the odom's yaw within 0.01 rad of 0.5 rad and |roll| < 0.01 rad
     14 s after it; |roll| bounded by the turn's lean all along."""
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     commands, joints, odoms, sims = {}, {}, {}, []
@@ -101,11 +102,17 @@ def test_the_stabiliser_balances_then_follows_a_commanded_heading_in_lock_step(
         for ns in RUNS.values():
             probe.wait_for(lambda: joints[ns] and stamp_seconds(joints[ns][-1]) >= COMMAND_AT,
                            120.0, f'{COMMAND_AT} s of {ns}', progress=lambda: len(joints[ns]))
+            # the command taken at a known stamp: the simulator paused (it runs on at rtf 0
+            # while a message travels: a loaded machine delayed one by seconds of its time)
+            assert probe.set_parameters(f'{ns}/bicycle_sim', paused=True)[0].successful
+            probe.wait_for(lambda: len(joints[ns]) >= HELD and len(
+                {stamp_seconds(j) for j in joints[ns][-HELD:]}) == 1, 30.0, f'{ns} held')
             commands[ns].publish(Float64(data=HEADING))
             sent[ns] = stamp_seconds(joints[ns][-1])
             probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{ns}/stabiliser') or {})
                            .get('heading_cmd') == f'{HEADING:.9g}', 60.0,
                            f'the heading taken by {ns}')
+            assert probe.set_parameters(f'{ns}/bicycle_sim', paused=False)[0].successful
         for speed, ns in RUNS.items():
             end = sent[ns] + SETTLED + 1.0
             probe.wait_for(lambda: odoms[ns] and stamp_seconds(odoms[ns][-1]) >= end, 120.0,
