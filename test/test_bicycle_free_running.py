@@ -5,8 +5,9 @@ Free-running, an answer comes into force as late as the stabiliser is (its laten
 simulation time); the law holds while that stays below its delay margin (0.08 s at
 2 m/s, 0.92 s at 8 m/s at 50 Hz: nh_sim.control.delay_margin, reported in
 /diagnostics at ``bicycle_speed``). Oracle: after 8 s the roll is below 1e-3 rad, unless
-the stabiliser reported in /diagnostics that it was falling behind (its mean uncovered
-lateness above the margin) or an answer later than the margin (its peak_lateness): on a
+the stabiliser reported in /diagnostics that it was falling behind (an answer of its last
+ten later than half the margin, a WARN; their mean above the margin, an ERROR) or an
+answer later than the margin (its peak_lateness): on a
 loaded machine that is the measured reason, printed with the lateness. A bicycle lost
 while every answer came within the margin fails.
 """

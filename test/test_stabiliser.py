@@ -324,6 +324,23 @@ def test_answers_later_than_the_law_s_delay_margin_are_an_error_at_once(cart):
     assert status['_level'] != DiagnosticStatus.ERROR and 'falling' not in status['_message']
 
 
+def test_an_answer_later_than_half_the_delay_margin_is_a_warning(cart):
+    """One answer 0.07 s late (the cart's full law: margin 0.1 s at 100 Hz) is a WARN naming
+    the lateness and half the margin, before the mean of the last ten comes near the margin;
+    ten answers in time clear it."""
+    for _ in range(2):
+        cart.answer(joints(phi=0.01))
+    cart.answer(joints(phi=0.01), stamp=cart.stamp + 8 * PERIOD_NS)
+    status = cart.status()
+    assert status['_level'] == DiagnosticStatus.WARN, status
+    # (0.07 s, or 0.08 where an earlier test's stamps 3 ns apart set the smallest gap)
+    assert re.search(r'falling behind: answers up to 0\.0[78] s late, over half the delay '
+                     r'margin 0\.1 s: the law may not hold', status['_message']), status
+    for _ in range(11):
+        cart.answer(joints(phi=0.01))
+    assert 'falling' not in cart.status()['_message']
+
+
 @pytest.mark.parametrize('bad, why', [
     (joints(phi=math.nan), 'must be finite'),
     (joints(s_dot=math.inf), 'must be finite'),

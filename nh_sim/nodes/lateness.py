@@ -80,6 +80,11 @@ class Lateness:
         """The mean uncovered lateness of the last :data:`WINDOW` answers (s)."""
         return sum(self._uncovered) / len(self._uncovered) if self._uncovered else 0.0
 
+    @property
+    def recent_peak(self) -> float:
+        """The largest uncovered lateness of the last :data:`WINDOW` answers (s)."""
+        return max(self._uncovered, default=0.0)
+
     def plan_points(self, horizon: float) -> int:
         """The points of an effort plan of ``horizon`` (s) to answer with, one per publish
         period: 1 (an effort) for no horizon, or before any answer of the run came late

@@ -154,6 +154,10 @@ EQUILIBRIA = {
 
 
 MARGINS = {'kappa': 'kappa_margin', 'rotor_gain': 'rotor_gain_margin'}  # gain: its margin
+# Answers later than this share of the delay margin are a warning: the margin is that of
+# a constant delay, and one that varies loses a loop sooner (bicycle_sim at 2 m/s lost
+# free-running with answers at most 0.08 s late against its 0.08 s margin)
+BEHIND_FRACTION = 0.5
 
 
 def overruled_gain(gain: str, values) -> str:
@@ -226,7 +230,7 @@ class StabiliserNode(GuardedNode):
         super().__init__(node_name, **kwargs)
         self._revision = 0  # the laws designed so far: the one in force is named by it
         self._margin = (None, None)  # ((revision, period), the law's delay margin) computed
-        self._cannot_hold = False  # whether the answers are later than the margin
+        self._behind = None  # 'error' past the delay margin, 'warning' past half of it
         system = declare(self, SPECS[:1])['system']
         self._model_class = SYSTEMS[system]
         self._heading = None  # the bicycle's commanded heading (the paper's ψ), if any
@@ -525,11 +529,14 @@ class StabiliserNode(GuardedNode):
         self._effort, self._reason = effort, reason
         self._report(reason)
         margin = self._delay_margin()
-        cannot_hold = margin is not None and self._lateness.uncovered > margin
-        if cannot_hold != self._cannot_hold:
-            self._cannot_hold = cannot_hold
-            if cannot_hold:
+        behind = None if margin is None else 'error' if self._lateness.uncovered > margin \
+            else 'warning' if self._lateness.recent_peak > BEHIND_FRACTION * margin else None
+        if behind != self._behind:
+            self._behind = behind
+            if behind == 'error':  # (rclpy's logger: one severity a call site)
                 self.get_logger().error(self._falling_behind(margin))
+            elif behind == 'warning':
+                self.get_logger().warning(self._falling_behind(margin))
             self._publish_diagnostics()  # at once: before the plant is lost
 
     def _delay_margin(self) -> float | None:
@@ -560,8 +567,11 @@ class StabiliserNode(GuardedNode):
                         for name in names.get(self._model_class, ()))
 
     def _falling_behind(self, margin: float) -> str:
-        return (f'falling behind: {self._lateness.uncovered:.3g} s late, the law cannot hold '
-                f'(delay margin {margin:.3g} s)')
+        if self._behind == 'error':
+            return (f'falling behind: {self._lateness.uncovered:.3g} s late, the law cannot '
+                    f'hold (delay margin {margin:.3g} s)')
+        return (f'falling behind: answers up to {self._lateness.recent_peak:.3g} s late, over '
+                f'half the delay margin {margin:.3g} s: the law may not hold')
 
     def _report(self, reason: str | None) -> None:
         """Log when the reason for not acting (or acting) changes, each kind at most once per
@@ -591,8 +601,9 @@ class StabiliserNode(GuardedNode):
             status.level = DiagnosticStatus.WARN
         status.message = 'acting' if acting else f'not acting: {self._reason}'
         margin = self._delay_margin()
-        if self._cannot_hold:
-            status.level = DiagnosticStatus.ERROR
+        if self._behind is not None and margin is not None:  # (a law since without one)
+            status.level = max(status.level, DiagnosticStatus.ERROR if self._behind == 'error'
+                               else DiagnosticStatus.WARN)
             status.message += f'; {self._falling_behind(margin)}'
         elif not self._lateness.keeping_up:
             status.message += (f'; not keeping up: answers {self._lateness.mean:.3g} s late '
