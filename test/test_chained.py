@@ -155,11 +155,14 @@ def test_goals_out_of_the_chart_are_refused():
         plan_car([0, 0, 0, 0.7], [1, 0, 0], LIMITS)
 
 
-def closed_loop(start, goal, tolerance, period=0.02, late=0.0, stall=(math.inf, 0.0)):
+def closed_loop(start, goal, tolerance, period=0.02, late=0.0, stall=(math.inf, 0.0),
+                lag=0.0):
     """The simulator's steering-rate car (RK4, 1 ms) under CarSteering's commands, one held
-    over each control period, each taken by the car up to ``late`` s after its measurement
-    (uniformly at random, in order: a free-running simulator and a busy planner), none
-    measured over ``stall`` = (from s, for s) (a planner that stalls):
+    over each control period, each taken by the car ``lag`` s and up to ``late`` s more
+    after its measurement (uniformly at random, in order: a free-running simulator and a
+    busy planner), none measured over ``stall`` = (from s, for s) (a planner that stalls);
+    the commands still on their way after the end are taken (the end's judgement is then
+    checked against the car's final state):
     (steering, simulation, peak |v|, peak |ω|, peak |φ|)."""
     car = SteeringRateCar(wheelbase=WHEELBASE, max_steering_angle=LIMITS.max_steering_angle,
                           max_steering_rate=LIMITS.max_steering_rate)
@@ -169,18 +172,21 @@ def closed_loop(start, goal, tolerance, period=0.02, late=0.0, stall=(math.inf, 
     steering = CarSteering(LIMITS, period, tolerance)
     steering.set_goal(goal, 0.0, start)
     peaks, pending, rng = np.zeros(3), [], np.random.default_rng(30)
-    while steering.status is Status.MOVING and sim.time < 100.0:
-        if not stall[0] <= sim.time < stall[0] + stall[1]:
-            pending.append((sim.time + rng.uniform(0.0, late),
-                            steering.command(sim.time, sim.state[:4])))
-        for _ in range(round(period / sim.dt)):
-            while pending and pending[0][0] <= sim.time + 1e-12:
-                sim.command = pending.pop(0)[1]
-            sim.step()
-            peaks = np.maximum(peaks, np.abs([*sim.command, sim.state[3]]))
-    for _ in range(round(late / sim.dt) + 1):  # the last command, (0, 0), taken late too
+
+    def take():
         while pending and pending[0][0] <= sim.time + 1e-12:
             sim.command = pending.pop(0)[1]
+
+    while steering.status is Status.MOVING and sim.time < 100.0:
+        if not stall[0] <= sim.time < stall[0] + stall[1]:
+            pending.append((sim.time + lag + rng.uniform(0.0, late),
+                            steering.command(sim.time, sim.state[:4])))
+        for _ in range(round(period / sim.dt)):
+            take()
+            sim.step()
+            peaks = np.maximum(peaks, np.abs([*sim.command, sim.state[3]]))
+    while pending:  # the last command, (0, 0), taken late too
+        take()
         sim.step()
     return steering, sim, *peaks
 
@@ -235,6 +241,22 @@ def test_commands_taken_up_to_ten_periods_late_reach_the_goal(late):
         assert position <= 1e-3 and max(heading, steer) <= 1e-3
         assert speed <= LIMITS.max_speed and rate <= LIMITS.max_steering_rate
         assert steer_peak <= LIMITS.max_steering_angle
+
+
+def test_commands_lagging_by_more_than_a_plan_are_waited_for():
+    """Every command taken 0.5 s after the plan's end (a simulator whose command queue lags
+    by more than a plan): at the plan's end the car has not moved, standing on the (0, 0)
+    held before it. Judged there, a second plan went after the first, and arrival was
+    reported with it still to come (the car then drove it: 0.5 m off); waited for, the car
+    arrives within 1 mm and 1 mrad once it has taken them all."""
+    start, goal = [0.0, 0.0, 0.0, 0.0], (0.0, 0.5, 0.0)
+    lag = plan_car(start, goal, LIMITS, 0.02).duration + 0.5
+    steering, sim, *_ = closed_loop(start, goal, (1e-3, 1e-3), lag=lag)
+    assert steering.status is Status.ARRIVED, steering.reason
+    position, heading, steer = steering.errors(sim.state[:4])  # every command taken
+    print(f'lag {lag:.2f} s: {steering.corrections} corrections, {position:.1e} m, '
+          f'{heading:.1e} rad, steering {steer:.1e} rad')
+    assert position <= 1e-3 and max(heading, steer) <= 1e-3
 
 
 def test_a_planner_that_stalls_mid_plan_still_reaches_the_goal():

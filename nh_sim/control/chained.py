@@ -57,6 +57,8 @@ MIN_LINE_TIME, MIN_BRACKET_TIME = 1.0, 2.0  # s: a straight step and a bracket s
 #   by less (its error in a step of T s falls as T^-1.5)
 KEPT_ERROR = 0.5  # of the tolerance: a heading or lateral error below it gets no bracket step
 MIN_PERIODS = 10  # control periods a step lasts at least: inputs held over periods follow it
+UNMOVED_WAIT = 2.0  # plan durations from a plan's start within which the car must be seen
+#   to move before its end is judged (a command queue lagging by up to a plan's duration)
 
 
 class PlanRefused(ValueError):
@@ -350,9 +352,15 @@ class CarSteering:
     plan's inputs at the period's midpoint (open loop within a plan: commands that come
     late by about the same time, as to a free-running simulator, follow the same path
     later, its steps starting and ending at rest). After a plan's end it holds (0, 0)
-    until two measurements in a row are equal (the car at rest: every late command taken,
-    however late); then, within ``tolerance`` (position m, heading and steering rad) it
-    has arrived, else a correction is planned from the measured state (at most
+    until the car, seen to move since the plan was made, is at rest: two measurements in a
+    row equal. Commands are taken in the order they were sent, so a car at rest after
+    moving has taken every command of the plan, however late, while a car not yet moved
+    may still be standing on the (0, 0) held before the plan (a simulator whose command
+    queue lags by more than a plan: judged there, it got a second correction on top of the
+    first, and arrival was reported with the plan's commands still to come); a car not
+    seen to move within ``UNMOVED_WAIT`` plan durations of the plan's start (its commands
+    lost) is judged where it stands. Then, within ``tolerance`` (position m, heading and
+    steering rad) it has arrived, else a correction is planned from the measured state (at most
     ``max_corrections``; each one is smaller: its excursions scale with the error, the held
     inputs' error is second order in the period, and errors within ``KEPT_ERROR`` of the
     tolerance get no bracket step)."""
@@ -383,6 +391,8 @@ class CarSteering:
         self.start, self.status, self.reason = time, Status.MOVING, ''
         self.plans_made += 1
         self.ended_at = None  # the state measured first after the plan's end
+        self.planned_from = tuple(float(v) for v in state)
+        self.moved = not self.plan.steps  # the car seen to move since the plan was made
 
     def errors(self, state) -> tuple[float, float, float]:
         """(position m, heading rad, steering rad) of ``state`` from the goal."""
@@ -393,10 +403,13 @@ class CarSteering:
         """(v, ω) to hold over [time, time + period) from the state measured at ``time``."""
         if self.status is not Status.MOVING:
             return 0.0, 0.0
+        state = tuple(float(v) for v in state)
+        self.moved = self.moved or state != self.planned_from
         if self.ended_at is None and time - self.start >= self.plan.duration - 1e-9 * self.period:
             self.ended_at = ()  # the plan over: (0, 0) until the car is at rest
         if self.ended_at is not None:
-            state = tuple(float(v) for v in state)
+            if not (self.moved or time - self.start >= UNMOVED_WAIT * self.plan.duration):
+                return 0.0, 0.0  # the plan's commands not taken yet
             if state != self.ended_at:  # not yet at rest
                 self.ended_at = state
                 return 0.0, 0.0
