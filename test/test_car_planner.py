@@ -141,10 +141,6 @@ def test_the_car_reaches_goal_poses_with_the_steering_straight(pair):
     assert pair.planner()['plant_source'] == f'from {pair.ns}/{pair.simulator}'
 
 
-@pytest.mark.skip(reason='flaky on a loaded machine: in a fresh-clone run (three test '
-                  'workers on 2 cores) the planner reported arrival after 8 corrections and '
-                  'the car was found at rest 0.2 s later with 5.5e-3 rad of steering '
-                  '(tolerance 1e-3); it passes alone (issue 30)')
 def test_free_running_at_four_times_real_time(pair):
     """Free-running at real_time_factor 4, the second goal."""
     if pair.lockstep:
