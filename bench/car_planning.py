@@ -18,7 +18,16 @@ control planner's piecewise-constant steering jump (an infinite steering rate), 
 rate-limited car follows them exactly: their errors are their own (zero for
 Reeds–Shepp; KPIECE1's distance to the goal state in SE(2) within its time budget).
 
-    ./dev bench car_planning [--goals 100] [--control-time 0.5]
+Over topics (``--topics`` N, the first N goals; 0: none): the shipped pair of
+test/test_car_planner.py, car_sim in lock-step (config/car_sim.yaml, steering_input
+steering_rate) and the planner (config/planner_car.yaml), started by the bench in their
+own process groups and stopped by them at the end, each goal sent relative to where the
+car came to rest after the one before (the planner is SE(2)-invariant); the error is the
+car's at rest on car_sim's own odometry and joint_states, beside the in-process error of
+the same goals. The network rule holds: ./dev keeps discovery on this host, and the
+domain is ROS_DOMAIN_ID.
+
+    ./dev bench car_planning [--goals 100] [--control-time 0.5] [--topics 10]
 
 needs OMPL 2 (``pip install -e '.[bench]'``: the ``ompl`` wheel).
 """
@@ -28,12 +37,15 @@ from __future__ import annotations
 import argparse
 import math
 import platform
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
 from nh_sim.control.chained import CarSteering, Limits, PlanRefused, Status, plan_car
 from nh_sim.control.flat_trailers import TrailerSteering, plan_trailers
+from nh_sim.control.steering import pose_from_frame, wrap
 from nh_sim.models.car import SteeringRateCar
 from nh_sim.simulation import Simulation
 
@@ -85,6 +97,35 @@ def flat(goal):
     return (planning, float(np.trapezoid(np.abs(inputs[:, 0]), times)), steer,
             np.max(np.abs(inputs[:, 1])),
             *driven(TrailerSteering(LIMITS, PERIOD, 0, 1.0, 1.0, TOLERANCE), goal))
+
+
+def over_topics(goals):
+    """[(final error m: the larger of position and heading, steering at rest rad,
+    corrections)] of the planner node steering car_sim to each goal over topics, in
+    lock-step, each goal relative to the rest before it."""
+    import rclpy
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
+    from rosutil import Probe
+    from test_car_planner import Pair
+    rclpy.init()
+    probe = Probe(rclpy.get_default_context())
+    try:
+        pair = Pair(probe, lockstep=True, planner_first=True)
+        try:
+            results = []
+            for goal in goals:
+                target = pose_from_frame(pair.pose(), goal)
+                answer, (x, y, heading, steer), _ = pair.drive_to(target)
+                error = max(math.hypot(x - target[0], y - target[1]),
+                            abs(wrap(heading - target[2])))
+                results.append((error if answer['state'] == 'arrived' else math.nan,
+                                abs(steer), int(answer['corrections'])))
+            return results
+        finally:
+            pair.stop()
+    finally:
+        probe.close()
+        rclpy.shutdown()
 
 
 class Ompl:
@@ -174,6 +215,8 @@ def main() -> None:
     parser.add_argument('--goals', type=int, default=100)
     parser.add_argument('--control-time', type=float, default=0.5,
                         help="KPIECE1's time budget per goal (s)")
+    parser.add_argument('--topics', type=int, default=10,
+                        help='the first N goals also reached over topics (0: none)')
     args = parser.parse_args()
     ompl = Ompl(args.control_time)
     rows = {'sinusoids': [], 'flat': [], 'reeds_shepp': [], 'kpiece1': []}
@@ -210,6 +253,17 @@ def main() -> None:
     print(f'sinusoids longer than Reeds-Shepp in {np.mean(ratios > 1) * 100:.0f} % of the goals; '
           f'shorter than KPIECE1 in '
           f'{np.mean(ratios < np.array(rows["kpiece1"])[:, 1]) * 100:.0f} %')
+    if args.topics:
+        reached = np.array(over_topics(goals(args.goals)[:args.topics]), dtype=float)
+        arrived = np.isfinite(reached[:, 0])
+        in_process = np.array(rows['sinusoids'])[:args.topics]
+        print(f'sinusoids over topics (car_sim in lock-step), the first {args.topics} goals: '
+              f'arrived {int(arrived.sum())}; final error (m) '
+              f'{percentiles(reached[arrived, 0], "{:.1e}") if arrived.any() else "-"} (in process '
+              f'{percentiles(in_process[:, 4], "{:.1e}")}); steering at rest (rad) '
+              f'{percentiles(reached[:, 1], "{:.1e}")}; corrections '
+              f'{percentiles(reached[:, 2], "{:.0f}")} (in process '
+              f'{percentiles(in_process[:, 5], "{:.0f}")})')
 
 
 if __name__ == '__main__':
