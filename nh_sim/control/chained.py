@@ -392,7 +392,7 @@ class CarSteering:
         self.plans_made += 1
         self.ended_at = None  # the state measured first after the plan's end
         self.planned_from = tuple(float(v) for v in state)
-        self.moved = not self.plan.steps  # the car seen to move since the plan was made
+        self.moved = self.plan.duration <= 0  # the car seen to move since the plan was made
 
     def errors(self, state) -> tuple[float, float, float]:
         """(position m, heading rad, steering rad) of ``state`` from the goal."""
