@@ -19,15 +19,17 @@ rate-limited car follows them exactly: their errors are their own (zero for
 Reeds–Shepp; KPIECE1's distance to the goal state in SE(2) within its time budget).
 
 Over topics (``--topics`` N, the first N goals; 0: none): the shipped pair of
-test/test_car_planner.py, car_sim in lock-step (config/car_sim.yaml, steering_input
-steering_rate) and the planner (config/planner_car.yaml), started by the bench in their
-own process groups and stopped by them at the end, each goal sent relative to where the
-car came to rest after the one before (the planner is SE(2)-invariant); the error is the
-car's at rest on car_sim's own odometry and joint_states, beside the in-process error of
-the same goals. The network rule holds: ./dev keeps discovery on this host, and the
-domain is ROS_DOMAIN_ID.
+test/test_car_planner.py, car_sim (config/car_sim.yaml, steering_input steering_rate) in
+lock-step, or free-running at ``--topics-rtf``, and the planner (config/planner_car.yaml),
+started by the bench in their own process groups and stopped by them at the end, each
+goal sent relative to where the car came to rest after the one before (the planner is
+SE(2)-invariant); the error is the car's at rest on car_sim's own odometry and
+joint_states, beside the in-process error of the same goals (the table's last two
+columns; the network rule holds: ./dev keeps discovery on this host, the domain is
+ROS_DOMAIN_ID).
 
     ./dev bench car_planning [--goals 100] [--control-time 0.5] [--topics 10]
+                             [--topics-rtf 0]
 
 needs OMPL 2 (``pip install -e '.[bench]'``: the ``ompl`` wheel).
 """
@@ -99,10 +101,11 @@ def flat(goal):
             *driven(TrailerSteering(LIMITS, PERIOD, 0, 1.0, 1.0, TOLERANCE), goal))
 
 
-def over_topics(goals):
+def over_topics(goals, rtf: float):
     """[(final error m: the larger of position and heading, steering at rest rad,
     corrections)] of the planner node steering car_sim to each goal over topics, in
-    lock-step, each goal relative to the rest before it."""
+    lock-step (``rtf`` 0) or free-running at real-time factor ``rtf``, each goal relative
+    to the rest before it."""
     import rclpy
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
     from rosutil import Probe
@@ -110,8 +113,10 @@ def over_topics(goals):
     rclpy.init()
     probe = Probe(rclpy.get_default_context())
     try:
-        pair = Pair(probe, lockstep=True, planner_first=True)
+        pair = Pair(probe, lockstep=not rtf, planner_first=True)
         try:
+            if rtf:
+                probe.set_parameters(f'{pair.ns}/{pair.simulator}', real_time_factor=rtf)
             results = []
             for goal in goals:
                 target = pose_from_frame(pair.pose(), goal)
@@ -217,6 +222,8 @@ def main() -> None:
                         help="KPIECE1's time budget per goal (s)")
     parser.add_argument('--topics', type=int, default=10,
                         help='the first N goals also reached over topics (0: none)')
+    parser.add_argument('--topics-rtf', type=float, default=0.0,
+                        help="over topics car_sim's real-time factor (0: lock-step)")
     args = parser.parse_args()
     ompl = Ompl(args.control_time)
     rows = {'sinusoids': [], 'flat': [], 'reeds_shepp': [], 'kpiece1': []}
@@ -235,36 +242,38 @@ def main() -> None:
         rows['reeds_shepp'].append((rs_time, 1.0, CAR.max_steering_angle, math.inf, 0.0, 0))
         k_time, k_length, k_steer, k_error = ompl.kpiece(goal)
         rows['kpiece1'].append((k_time, k_length / rs_length, k_steer, math.inf, k_error, 0))
+    topics = over_topics(goals(args.goals)[:args.topics], args.topics_rtf) if args.topics \
+        else []
+    pacing = f'free-running at rtf {args.topics_rtf:g}' if args.topics_rtf else 'in lock-step'
     print(f'{args.goals} random goals, {platform.python_implementation()} '
-          f'{platform.python_version()}; columns: p50 / p90 / max')
+          f'{platform.python_version()}; columns: p50 / p90 / max; over topics: car_sim '
+          f'{pacing}, the first {len(topics)} goals')
     print('| planner | planning time (ms) | length / Reeds-Shepp | peak steering (rad) | '
-          'peak steering rate (rad/s) | final error (m) | corrections |')
-    print('|---|---|---|---|---|---|---|')
+          'peak steering rate (rad/s) | final error (m) | corrections | final error over '
+          'topics (m) | corrections over topics |')
+    print('|---|---|---|---|---|---|---|---|---|')
     for name, values in rows.items():
         values = np.array(values, dtype=float)
         rate = percentiles(values[:, 3]) if np.all(np.isfinite(values[:, 3])) else \
             'unbounded (steps)'
+        reached = np.array(topics, dtype=float) if name == 'sinusoids' and topics else None
         print(f'| {name} | {percentiles(values[:, 0] * 1e3)} | {percentiles(values[:, 1])} | '
               f'{percentiles(values[:, 2])} | {rate} | {percentiles(values[:, 4], "{:.1e}")} | '
-              f'{percentiles(values[:, 5], "{:.0f}")} |')
+              f'{percentiles(values[:, 5], "{:.0f}")} | '
+              + ('- | - |' if reached is None else
+                 f'{percentiles(reached[:, 0], "{:.1e}")} | '
+                 f'{percentiles(reached[:, 2], "{:.0f}")} |'))
     ratios = np.array(rows['sinusoids'])[:, 1]
     print(f'flat plans refused {flat_refused} of the {args.goals} goals (one gear, no room); '
           f'on the {len(both)} they reach the sinusoids are {percentiles(both)} × Reeds-Shepp')
     print(f'sinusoids longer than Reeds-Shepp in {np.mean(ratios > 1) * 100:.0f} % of the goals; '
           f'shorter than KPIECE1 in '
           f'{np.mean(ratios < np.array(rows["kpiece1"])[:, 1]) * 100:.0f} %')
-    if args.topics:
-        reached = np.array(over_topics(goals(args.goals)[:args.topics]), dtype=float)
-        arrived = np.isfinite(reached[:, 0])
-        in_process = np.array(rows['sinusoids'])[:args.topics]
-        print(f'sinusoids over topics (car_sim in lock-step), the first {args.topics} goals: '
-              f'arrived {int(arrived.sum())}; final error (m) '
-              f'{percentiles(reached[arrived, 0], "{:.1e}") if arrived.any() else "-"} (in process '
-              f'{percentiles(in_process[:, 4], "{:.1e}")}); steering at rest (rad) '
-              f'{percentiles(reached[:, 1], "{:.1e}")}; corrections '
-              f'{percentiles(reached[:, 2], "{:.0f}")} (in process '
-              f'{percentiles(in_process[:, 5], "{:.0f}")})')
-
+    if topics:
+        reached = np.array(topics, dtype=float)
+        print(f'over topics: {int(np.isfinite(reached[:, 0]).sum())} of {len(topics)} arrived '
+              f'(an error nan: not arrived); steering at rest '
+              f'{percentiles(reached[:, 1], "{:.1e}")} rad')
 
 if __name__ == '__main__':
     main()
