@@ -79,13 +79,14 @@ class Pair:
                              f'{self.ns}: the car to arrive at {goal}',
                              progress=(lambda: len(self.odom)) if self.lockstep else None)
         odom_topic = f'{self.ns}/odom'
+        # the answer's stamp: the measurement it was judged on (the probe's newest odometry
+        # can be older on a loaded machine, 0.08 s of simulation time at real-time factor 4)
+        arrived = answer['_stamp'].sec * 1_000_000_000 + answer['_stamp'].nanosec
         if self.lockstep:  # the arrival's answer, (0, 0), releases one period; then it holds
-            arrived = answer['_stamp'].sec * 1_000_000_000 + answer['_stamp'].nanosec
             self.probe.wait_stamp(odom_topic, arrived)
             rest = self.probe.settled(odom_topic)
         else:  # free-running: the car stopped by the (0, 0) answering the arrival
-            arrived = self.odom[-1]
-            rest = stamp_ns(self.probe.wait_stamp(odom_topic, stamp_ns(arrived) + 200_000_000))
+            rest = stamp_ns(self.probe.wait_stamp(odom_topic, arrived + 200_000_000))
         self.probe.wait_for(lambda: any(stamp_ns(j) == rest for j in self.joints), 10.0,
                             'the joint_states of the rest')
         odom = next(m for m in reversed(self.odom) if stamp_ns(m) == rest)
