@@ -215,6 +215,14 @@ def percentiles(values, what='{:.3g}'):
     return ' / '.join(what.format(np.percentile(values, q)) for q in (50, 90, 100))
 
 
+def arrived_errors(errors) -> str:
+    """The percentiles of the goals arrived at (nan: not arrived), and how many."""
+    arrived = errors[np.isfinite(errors)]
+    text = percentiles(arrived, '{:.1e}') if len(arrived) else '-'
+    return text if len(arrived) == len(errors) else \
+        f'{text} ({len(arrived)} of {len(errors)} arrived)'
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--goals', type=int, default=100)
@@ -261,8 +269,7 @@ def main() -> None:
               f'{percentiles(values[:, 2])} | {rate} | {percentiles(values[:, 4], "{:.1e}")} | '
               f'{percentiles(values[:, 5], "{:.0f}")} | '
               + ('- | - |' if reached is None else
-                 f'{percentiles(reached[:, 0], "{:.1e}")} | '
-                 f'{percentiles(reached[:, 2], "{:.0f}")} |'))
+                 f'{arrived_errors(reached[:, 0])} | {percentiles(reached[:, 2], "{:.0f}")} |'))
     ratios = np.array(rows['sinusoids'])[:, 1]
     print(f'flat plans refused {flat_refused} of the {args.goals} goals (one gear, no room); '
           f'on the {len(both)} they reach the sinusoids are {percentiles(both)} × Reeds-Shepp')
@@ -270,10 +277,8 @@ def main() -> None:
           f'shorter than KPIECE1 in '
           f'{np.mean(ratios < np.array(rows["kpiece1"])[:, 1]) * 100:.0f} %')
     if topics:
-        reached = np.array(topics, dtype=float)
-        print(f'over topics: {int(np.isfinite(reached[:, 0]).sum())} of {len(topics)} arrived '
-              f'(an error nan: not arrived); steering at rest '
-              f'{percentiles(reached[:, 1], "{:.1e}")} rad')
+        print('over topics: steering at rest '
+              f'{percentiles(np.array(topics)[:, 1], "{:.1e}")} rad')
 
 if __name__ == '__main__':
     main()
