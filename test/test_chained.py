@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from nh_sim.control.chained import (CHART_HEADING, CarSteering, Limits, PlanRefused, Status,
-                                    Step, car_inputs, chained_inputs, chained_rates,
-                                    first_bracket, from_chained, plan_car, second_bracket,
-                                    to_chained)
+from nh_sim.control.chained import (CHART_HEADING, UNMOVED_WAIT, CarSteering, Limits,
+                                    PlanRefused, Status, Step, car_inputs, chained_inputs,
+                                    chained_rates, first_bracket, from_chained, plan_car,
+                                    second_bracket, to_chained)
 from nh_sim.control.steering import pose_from_frame
 from nh_sim.models.car import SteeringRateCar
 from nh_sim.simulation import Simulation
@@ -257,6 +257,25 @@ def test_commands_lagging_by_more_than_a_plan_are_waited_for():
     print(f'lag {lag:.2f} s: {steering.corrections} corrections, {position:.1e} m, '
           f'{heading:.1e} rad, steering {steer:.1e} rad')
     assert position <= 1e-3 and max(heading, steer) <= 1e-3
+
+
+def test_a_car_that_never_moves_is_judged_where_it_stands():
+    """Its commands lost (the car measured where it started, every period): the plan's end
+    is judged once UNMOVED_WAIT plan durations have passed, a correction planned from
+    there, and after max_corrections the goal has failed with the reason."""
+    start, period = (0.0, 0.0, 0.0, 0.0), 0.02
+    steering = CarSteering(LIMITS, period, (1e-3, 1e-3), max_corrections=1)
+    steering.set_goal((0.0, 0.5, 0.0), 0.0, start)
+    duration, times = steering.plan.duration, iter(np.arange(0.0, 100.0, period))
+    time = next(times)
+    while steering.corrections == 0 and time < 100.0:
+        steering.command(time, start)
+        time = next(times)
+    assert steering.corrections == 1 and time > UNMOVED_WAIT * duration
+    while steering.status is Status.MOVING and time < 100.0:
+        steering.command(time, start)
+        time = next(times)
+    assert steering.status is Status.FAILED and 'corrections left' in steering.reason
 
 
 def test_a_planner_that_stalls_mid_plan_still_reaches_the_goal():
