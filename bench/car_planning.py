@@ -18,7 +18,18 @@ control planner's piecewise-constant steering jump (an infinite steering rate), 
 rate-limited car follows them exactly: their errors are their own (zero for
 Reeds–Shepp; KPIECE1's distance to the goal state in SE(2) within its time budget).
 
-    ./dev bench car_planning [--goals 100] [--control-time 0.5]
+Over topics (``--topics`` N, the first N goals; 0: none): the shipped pair of
+test/test_car_planner.py, car_sim (config/car_sim.yaml, steering_input steering_rate) in
+lock-step, or free-running at ``--topics-rtf``, and the planner (config/planner_car.yaml),
+started by the bench in their own process groups and stopped by them at the end, each
+goal sent relative to where the car came to rest after the one before (the planner is
+SE(2)-invariant); the error is the car's at rest on car_sim's own odometry and
+joint_states, beside the in-process error of the same goals (the table's last two
+columns; the network rule holds: ./dev keeps discovery on this host, the domain is
+ROS_DOMAIN_ID).
+
+    ./dev bench car_planning [--goals 100] [--control-time 0.5] [--topics 10]
+                             [--topics-rtf 0]
 
 needs OMPL 2 (``pip install -e '.[bench]'``: the ``ompl`` wheel).
 """
@@ -28,12 +39,15 @@ from __future__ import annotations
 import argparse
 import math
 import platform
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
 from nh_sim.control.chained import CarSteering, Limits, PlanRefused, Status, plan_car
 from nh_sim.control.flat_trailers import TrailerSteering, plan_trailers
+from nh_sim.control.steering import pose_from_frame, wrap
 from nh_sim.models.car import SteeringRateCar
 from nh_sim.simulation import Simulation
 
@@ -85,6 +99,38 @@ def flat(goal):
     return (planning, float(np.trapezoid(np.abs(inputs[:, 0]), times)), steer,
             np.max(np.abs(inputs[:, 1])),
             *driven(TrailerSteering(LIMITS, PERIOD, 0, 1.0, 1.0, TOLERANCE), goal))
+
+
+def over_topics(goals, rtf: float):
+    """[(final error m: the larger of position and heading, steering at rest rad,
+    corrections)] of the planner node steering car_sim to each goal over topics, in
+    lock-step (``rtf`` 0) or free-running at real-time factor ``rtf``, each goal relative
+    to the rest before it."""
+    import rclpy
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
+    from rosutil import Probe
+    from test_car_planner import Pair
+    rclpy.init()
+    probe = Probe(rclpy.get_default_context())
+    try:
+        pair = Pair(probe, lockstep=not rtf, planner_first=True)
+        try:
+            if rtf:
+                probe.set_parameters(f'{pair.ns}/{pair.simulator}', real_time_factor=rtf)
+            results = []
+            for goal in goals:
+                target = pose_from_frame(pair.pose(), goal)
+                answer, (x, y, heading, steer), _ = pair.drive_to(target)
+                error = max(math.hypot(x - target[0], y - target[1]),
+                            abs(wrap(heading - target[2])))
+                results.append((error if answer['state'] == 'arrived' else math.nan,
+                                abs(steer), int(answer['corrections'])))
+            return results
+        finally:
+            pair.stop()
+    finally:
+        probe.close()
+        rclpy.shutdown()
 
 
 class Ompl:
@@ -169,11 +215,23 @@ def percentiles(values, what='{:.3g}'):
     return ' / '.join(what.format(np.percentile(values, q)) for q in (50, 90, 100))
 
 
+def arrived_errors(errors) -> str:
+    """The percentiles of the goals arrived at (nan: not arrived), and how many."""
+    arrived = errors[np.isfinite(errors)]
+    text = percentiles(arrived, '{:.1e}') if len(arrived) else '-'
+    return text if len(arrived) == len(errors) else \
+        f'{text} ({len(arrived)} of {len(errors)} arrived)'
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--goals', type=int, default=100)
     parser.add_argument('--control-time', type=float, default=0.5,
                         help="KPIECE1's time budget per goal (s)")
+    parser.add_argument('--topics', type=int, default=10,
+                        help='the first N goals also reached over topics (0: none)')
+    parser.add_argument('--topics-rtf', type=float, default=0.0,
+                        help="over topics car_sim's real-time factor (0: lock-step)")
     args = parser.parse_args()
     ompl = Ompl(args.control_time)
     rows = {'sinusoids': [], 'flat': [], 'reeds_shepp': [], 'kpiece1': []}
@@ -192,25 +250,35 @@ def main() -> None:
         rows['reeds_shepp'].append((rs_time, 1.0, CAR.max_steering_angle, math.inf, 0.0, 0))
         k_time, k_length, k_steer, k_error = ompl.kpiece(goal)
         rows['kpiece1'].append((k_time, k_length / rs_length, k_steer, math.inf, k_error, 0))
+    topics = over_topics(goals(args.goals)[:args.topics], args.topics_rtf) if args.topics \
+        else []
+    pacing = f'free-running at rtf {args.topics_rtf:g}' if args.topics_rtf else 'in lock-step'
     print(f'{args.goals} random goals, {platform.python_implementation()} '
-          f'{platform.python_version()}; columns: p50 / p90 / max')
+          f'{platform.python_version()}; columns: p50 / p90 / max; over topics: car_sim '
+          f'{pacing}, the first {len(topics)} goals')
     print('| planner | planning time (ms) | length / Reeds-Shepp | peak steering (rad) | '
-          'peak steering rate (rad/s) | final error (m) | corrections |')
-    print('|---|---|---|---|---|---|---|')
+          'peak steering rate (rad/s) | final error (m) | corrections | final error over '
+          'topics (m) | corrections over topics |')
+    print('|---|---|---|---|---|---|---|---|---|')
     for name, values in rows.items():
         values = np.array(values, dtype=float)
         rate = percentiles(values[:, 3]) if np.all(np.isfinite(values[:, 3])) else \
             'unbounded (steps)'
+        reached = np.array(topics, dtype=float) if name == 'sinusoids' and topics else None
         print(f'| {name} | {percentiles(values[:, 0] * 1e3)} | {percentiles(values[:, 1])} | '
               f'{percentiles(values[:, 2])} | {rate} | {percentiles(values[:, 4], "{:.1e}")} | '
-              f'{percentiles(values[:, 5], "{:.0f}")} |')
+              f'{percentiles(values[:, 5], "{:.0f}")} | '
+              + ('- | - |' if reached is None else
+                 f'{arrived_errors(reached[:, 0])} | {percentiles(reached[:, 2], "{:.0f}")} |'))
     ratios = np.array(rows['sinusoids'])[:, 1]
     print(f'flat plans refused {flat_refused} of the {args.goals} goals (one gear, no room); '
           f'on the {len(both)} they reach the sinusoids are {percentiles(both)} × Reeds-Shepp')
     print(f'sinusoids longer than Reeds-Shepp in {np.mean(ratios > 1) * 100:.0f} % of the goals; '
           f'shorter than KPIECE1 in '
           f'{np.mean(ratios < np.array(rows["kpiece1"])[:, 1]) * 100:.0f} %')
-
+    if topics:
+        print('over topics: steering at rest '
+              f'{percentiles(np.array(topics)[:, 1], "{:.1e}")} rad')
 
 if __name__ == '__main__':
     main()
