@@ -81,7 +81,7 @@ class Lateness:
         return sum(self._uncovered) / len(self._uncovered) if self._uncovered else 0.0
 
     @property
-    def recent_peak(self) -> float:
+    def recent_uncovered_peak(self) -> float:
         """The largest uncovered lateness of the last :data:`WINDOW` answers (s)."""
         return max(self._uncovered, default=0.0)
 

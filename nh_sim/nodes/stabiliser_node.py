@@ -530,7 +530,8 @@ class StabiliserNode(GuardedNode):
         self._report(reason)
         margin = self._delay_margin()
         behind = None if margin is None else 'error' if self._lateness.uncovered > margin \
-            else 'warning' if self._lateness.recent_peak > BEHIND_FRACTION * margin else None
+            else 'warning' if self._lateness.recent_uncovered_peak > BEHIND_FRACTION * margin \
+            else None
         if behind != self._behind:
             self._behind = behind
             if behind == 'error':  # (rclpy's logger: one severity a call site)
@@ -570,8 +571,9 @@ class StabiliserNode(GuardedNode):
         if self._behind == 'error':
             return (f'falling behind: {self._lateness.uncovered:.3g} s late, the law cannot '
                     f'hold (delay margin {margin:.3g} s)')
-        return (f'falling behind: answers up to {self._lateness.recent_peak:.3g} s late, over '
-                f'half the delay margin {margin:.3g} s: the law may not hold')
+        peak = self._lateness.recent_uncovered_peak
+        return (f'falling behind: answers up to {peak:.3g} s late, over half the delay margin '
+                f'{margin:.3g} s: the law may not hold')
 
     def _report(self, reason: str | None) -> None:
         """Log when the reason for not acting (or acting) changes, each kind at most once per
