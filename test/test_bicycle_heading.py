@@ -83,8 +83,9 @@ def test_the_stabiliser_balances_then_follows_a_commanded_heading_in_lock_step(
         stabilisers, probe):
     """Lock-step over topics (each measurement answered before the next step) from a
     0.1 rad roll: |roll| < 1e-3 rad from 6 s to the command (sent on heading_cmd once a
-    stamp ≥ 8 s is seen, the simulator paused until the stabiliser has it); the odom's yaw within 0.01 rad of 0.5 rad and |roll| < 0.01 rad
-    14 s after it; |roll| bounded by the turn's lean all along."""
+    stamp ≥ 8 s is seen, the simulator paused until the stabiliser has it); the odom's yaw
+    within 0.01 rad of 0.5 rad and |roll| < 0.01 rad 14 s after it; |roll| bounded by the
+    turn's lean all along."""
     diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     commands, joints, odoms, sims = {}, {}, {}, []
     for speed, ns in RUNS.items():
