@@ -85,10 +85,16 @@ class Pair:
         if self.lockstep:  # the arrival's answer, (0, 0), releases one period; then it holds
             self.probe.wait_stamp(odom_topic, arrived)
             rest = self.probe.settled(odom_topic)
-        else:  # free-running: the car stopped by the (0, 0) answering the arrival
-            rest = stamp_ns(self.probe.wait_stamp(odom_topic, arrived + 200_000_000))
-        self.probe.wait_for(lambda: any(stamp_ns(j) == rest for j in self.joints), 10.0,
-                            'the joint_states of the rest')
+            self.probe.wait_for(lambda: any(stamp_ns(j) == rest for j in self.joints), 10.0,
+                                'the joint_states of the rest')  # held: republished
+        else:  # free-running: the car stopped by the (0, 0) answering the arrival, seen at
+            # the first stamp 0.2 s on that both an odom and a joint_states came with (a
+            # reliable writer keeps 10 samples: a probe slowed by the load can miss one)
+            def both():
+                joint_stamps = {stamp_ns(j) for j in self.joints}
+                return min((stamp_ns(m) for m in self.odom if stamp_ns(m) in joint_stamps
+                            and stamp_ns(m) > arrived + 200_000_000), default=None)
+            rest = self.probe.wait_for(both, 30.0, 'the odom and joint_states of the rest')
         odom = next(m for m in reversed(self.odom) if stamp_ns(m) == rest)
         joints = self.rest_joints = next(j for j in reversed(self.joints)
                                          if stamp_ns(j) == rest)
