@@ -302,43 +302,33 @@ def test_kappa_as_a_margin_over_its_bound_follows_the_plant(cart):
         assert cart.set(cart_mass=1.0, kappa_margin=0.0).successful
 
 
-def test_answers_later_than_the_law_s_delay_margin_are_an_error_at_once(cart):
-    """Issue 32: a stabiliser falling behind says so before the pendulum is lost. Its
-    measurements 0.21 s apart (answers 0.2 s late at 100 Hz) are past the full law's delay
-    margin, 0.1 s at 100 Hz (test/test_delay_margin.py: lost two periods past it): the
-    status is an ERROR naming the lateness and the margin, published with the answer that
-    crossed it; in time again, it clears."""
+@pytest.mark.parametrize('gap, late, level, said', [
+    (21, 12, DiagnosticStatus.ERROR,
+     r'falling behind: 0\.21? s late, the law cannot hold \(delay margin 0\.1 s\)'),
+    (8, 1, DiagnosticStatus.WARN, r'falling behind: answers up to 0\.0[78] s late, over half '
+     r'the delay margin 0\.1 s: the law may not hold'),
+], ids=['past the margin: an error', 'past half of it: a warning'])
+def test_answers_late_past_the_delay_margin_or_half_of_it_are_said_at_once(cart, gap, late,
+                                                                           level, said):
+    """Issue 32: a stabiliser falling behind says so before the pendulum is lost. The full
+    law's delay margin is 0.1 s at 100 Hz (test/test_delay_margin.py: lost two periods past
+    it). Twelve measurements 0.21 s apart (answers 0.2 s late) are past it: an ERROR naming
+    the lateness and the margin, published with the answer that crossed it. One answer
+    0.07 s late, past half of it (a varying delay loses a loop before a constant one of the
+    margin does), is a WARN, before the mean of the last ten comes near the margin. In time
+    again, each clears. (0.2 or 0.21 s, 0.07 or 0.08: an earlier test's stamps 3 ns apart
+    may have set the smallest gap.)"""
     for _ in range(2):  # the period
         cart.answer(joints(phi=0.01))
     assert cart.status()['delay_margin'] == '0.1'
-    for _ in range(12):
-        cart.answer(joints(phi=0.01), stamp=cart.stamp + 21 * PERIOD_NS)
+    for _ in range(late):
+        cart.answer(joints(phi=0.01), stamp=cart.stamp + gap * PERIOD_NS)
     status = cart.status()
-    assert status['_level'] == DiagnosticStatus.ERROR, status
-    # (0.2 s, or 0.21 where an earlier test's stamps 3 ns apart set the smallest gap)
-    assert re.search(r'falling behind: 0\.21? s late, the law cannot hold \(delay margin '
-                     r'0\.1 s\)', status['_message']), status
+    assert status['_level'] == level and re.search(said, status['_message']), status
     for _ in range(12):
         cart.answer(joints(phi=0.01))
     status = cart.status()
     assert status['_level'] != DiagnosticStatus.ERROR and 'falling' not in status['_message']
-
-
-def test_an_answer_later_than_half_the_delay_margin_is_a_warning(cart):
-    """One answer 0.07 s late (the cart's full law: margin 0.1 s at 100 Hz) is a WARN naming
-    the lateness and half the margin, before the mean of the last ten comes near the margin;
-    ten answers in time clear it."""
-    for _ in range(2):
-        cart.answer(joints(phi=0.01))
-    cart.answer(joints(phi=0.01), stamp=cart.stamp + 8 * PERIOD_NS)
-    status = cart.status()
-    assert status['_level'] == DiagnosticStatus.WARN, status
-    # (0.07 s, or 0.08 where an earlier test's stamps 3 ns apart set the smallest gap)
-    assert re.search(r'falling behind: answers up to 0\.0[78] s late, over half the delay '
-                     r'margin 0\.1 s: the law may not hold', status['_message']), status
-    for _ in range(11):
-        cart.answer(joints(phi=0.01))
-    assert 'falling' not in cart.status()['_message']
 
 
 @pytest.mark.parametrize('bad, why', [
