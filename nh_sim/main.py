@@ -10,6 +10,7 @@ import threading
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.signals import SignalHandlerOptions
 
 from nh_sim import console
@@ -93,6 +94,10 @@ def run_node(executable: str, make_node, args=None) -> int:
     also one whose constructor raised. An override naming no parameter of the node is
     said once with the nearest name (:func:`~nh_sim.nodes.parameters.unknown_overrides`),
     and a ``-p`` list mixing integers and floats is taken as doubles.
+
+    The executor is rclpy's EventsExecutor (its queue of middleware events in C++: a
+    simulator at real time takes about half the CPU it takes under SingleThreadedExecutor,
+    doc/checks.md), but for a node whose callbacks take the message info.
     """
     faulthandler.enable()  # a crash in native code still says where (stderr)
     stop = StopRequest()
@@ -103,8 +108,8 @@ def run_node(executable: str, make_node, args=None) -> int:
         try:
             rclpy.init(args=mixed_lists_as_doubles(sys.argv if args is None else args),
                        signal_handler_options=SignalHandlerOptions.NO)
-            executor = SingleThreadedExecutor()
             node = make_node(executable)
+            executor = SingleThreadedExecutor() if node.takes_message_info else EventsExecutor()
             for text in unknown_overrides(node):
                 node.warn_once(text, text)
         except (ParameterError, SystemFileError) as error:

@@ -89,6 +89,11 @@ def destroy_nodes(context) -> None:
 class GuardedNode(Node):
     """A :class:`rclpy.node.Node` that logs, counts and survives callback exceptions."""
 
+    # A node whose callbacks take the message info (rclpy passes it to a callback of two
+    # arguments) is spun by SingleThreadedExecutor: EventsExecutor, which spins the
+    # others (nh_sim.main), passes the message alone (rclpy 7.1).
+    takes_message_info = False
+
     def __init__(self, *args, **kwargs) -> None:
         self.callback_exceptions: Counter[str] = Counter()
         self.warnings: dict[str, str] = {}  # key: what to do about it (warn_once)

@@ -57,6 +57,8 @@ def subscription_qos(offered) -> QoSProfile:
 class RecorderNode(GuardedNode):
     """Writes the messages of ``topics`` to ``output`` as they arrive."""
 
+    takes_message_info = True  # the publisher's source timestamp and sequence number
+
     def __init__(self, node_name: str = 'recorder', **node_kwargs) -> None:
         super().__init__(node_name, **node_kwargs)
         self._writer = None
