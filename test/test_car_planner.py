@@ -6,6 +6,7 @@ configuration. The car reaches goal poses with the steering straight within 1 mm
 1 mrad, parks 0.5 m sideways, and on the way the steering angle and rate that car_sim
 publishes stay within its limits (and car_sim clipped no command)."""
 
+import bisect
 import math
 
 import pytest
@@ -87,17 +88,21 @@ class Pair:
             rest = self.probe.settled(odom_topic)
             self.probe.wait_for(lambda: any(stamp_ns(j) == rest for j in self.joints), 10.0,
                                 'the joint_states of the rest')  # held: republished
-        else:  # free-running: the car stopped by the (0, 0) answering the arrival, seen at
-            # the first stamp 0.2 s on that both an odom and a joint_states came with (a
-            # reliable writer keeps 10 samples: a probe slowed by the load can miss one)
-            def both():
-                joint_stamps = {stamp_ns(j) for j in self.joints}
-                return min((stamp_ns(m) for m in self.odom if stamp_ns(m) in joint_stamps
-                            and stamp_ns(m) > arrived + 200_000_000), default=None)
-            rest = self.probe.wait_for(both, 30.0, 'the odom and joint_states of the rest')
-        odom = next(m for m in reversed(self.odom) if stamp_ns(m) == rest)
-        joints = self.rest_joints = next(j for j in reversed(self.joints)
-                                         if stamp_ns(j) == rest)
+            odom = next(m for m in reversed(self.odom) if stamp_ns(m) == rest)
+            joints = next(j for j in reversed(self.joints) if stamp_ns(j) == rest)
+        else:  # free-running: the car stopped by the (0, 0) answering the arrival, seen 0.2 s
+            # on, by the first odom and the first joint_states after that instant, each of its
+            # own stamp (at rest they say the same; a probe slowed by the load can miss either
+            # of one stamp's pair, a reliable writer keeping 10 samples)
+            after = arrived + 200_000_000
+
+            def first_after(box):
+                index = bisect.bisect_right(box, after, key=stamp_ns)
+                return box[index] if index < len(box) else None
+            odom, joints = self.probe.wait_for(
+                lambda: (o := first_after(self.odom)) and (j := first_after(self.joints))
+                and (o, j), 30.0, 'an odom and a joint_states of the rest')
+        self.rest_joints = joints
         pose, q = odom.pose.pose.position, odom.pose.pose.orientation
         steering = dict(zip(joints.name, joints.position))['steering']
         return answer, (pose.x, pose.y, 2 * math.atan2(q.z, q.w), steering), \
@@ -149,9 +154,9 @@ def test_the_car_reaches_goal_poses_with_the_steering_straight(pair):
 
 
 @pytest.mark.skip(reason='issue 30: free-running at 4x is not yet robust on a loaded machine '
-                  '(a fresh-clone run with a core kept busy saw no odom with its joint_states '
-                  '0.2 s after the arrival for 30 s; bench/car_planning at rtf 4 under load 7-25 '
-                  'failed 4 of 10 goals); green alone and in idle fresh-clone runs 16 and 18')
+                  '(bench/car_planning at rtf 4 under load 7-25 failed 4 of 10 goals: first '
+                  'open-loop plans ending 0.4-0.6 m off); green alone and in idle fresh-clone '
+                  'runs 16 and 18')
 def test_free_running_at_four_times_real_time(pair):
     """Free-running at real_time_factor 4, the second goal."""
     if pair.lockstep:

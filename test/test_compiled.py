@@ -49,9 +49,12 @@ def published_states(sim: Simulation, executable: str) -> np.ndarray:
 
 @pytest.mark.parametrize('executable', SINGLE)
 def test_every_shipped_demo_is_bitwise_the_same_compiled(compiling, executable):
-    interpreted = published_states(shipped_simulation(executable), executable)
     sim = shipped_simulation(executable).compile()
-    assert sim.stepping == ('compiled' if executable in COMPILED else 'interpreted')
+    if executable not in COMPILED:  # it steps interpreted either way: one path, no pair
+        assert sim.stepping == 'interpreted'
+        return
+    assert sim.stepping == 'compiled'
+    interpreted = published_states(shipped_simulation(executable), executable)
     compiled = published_states(sim, executable)
     assert np.array_equal(compiled, interpreted), \
         np.max(np.abs(compiled - interpreted) / np.maximum(np.abs(interpreted), 1e-300))

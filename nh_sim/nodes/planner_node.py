@@ -26,7 +26,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
 from nh_sim.control import steering, tracking
@@ -36,14 +35,13 @@ from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
-from nh_sim.nodes.sim_node import QOS
+from nh_sim.nodes.sim_node import NEWEST, QOS
 
 DEFAULTS = steering.Settings()
 POSITION_BOUND = 1e6   # m: goals and odometry with |x| or |y| beyond are refused
 STOPPED_SPEED = tracking.STOPPED_SPEED
 PLAN_POINTS = 60
 DIAGNOSTICS_PERIOD = 1.0  # s of wall time
-NEWEST = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
 
 SPECS = [
     Spec('horizon', DEFAULTS.horizon, 'steering time T of a manoeuvre (s)', 0.1,

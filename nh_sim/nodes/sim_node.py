@@ -54,6 +54,7 @@ from nh_sim.simulation import ERROR_CONTROLLED, INTEGRATORS, Simulation, step_of
 from nh_sim.visuals import shapes
 
 QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+NEWEST = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)  # a controller's measurements
 DIAGNOSTICS_PERIOD = 1.0  # s of wall time
 FAST_SLICE = 0.005  # s of the node thread's CPU time one tick runs at real_time_factor 0
 HOLD_PERIOD_BOUNDS = (0.01, 1.0)  # s of wall time between republished measurements when held

@@ -62,8 +62,7 @@ from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
 from nh_sim.nodes.plan_answers import PlanAnswers
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
-from nh_sim.nodes.planner_node import NEWEST
-from nh_sim.nodes.sim_node import QOS
+from nh_sim.nodes.sim_node import NEWEST, QOS
 
 SYSTEMS = {'cart_pendulum': CartPendulum, 'satellite': SatelliteRotor,
            'unicycle_rotor': UnicycleRotor, 'bicycle': WhippleBicycle}
