@@ -78,20 +78,22 @@ def rendered_dom(page: Path) -> str:
 
 @pytest.mark.skipif(CHROMIUM is None and os.environ.get('CI') != 'true',
                     reason='no chromium (apt-get install chromium; .ci/run installs it)')
-def test_the_equations_page_renders_its_math_offline_in_a_browser(docs):
-    """The equations of every declared system (doc/mechanics/systems.md), opened from the
-    file in headless Chromium with every connection refused: MathJax (bundled,
-    sphinx-mathjax-offline) turns the LaTeX into its output elements (mjx-container).
-    A MathJax fetched from a CDN leaves the raw \\[...\\] text. In CI chromium must be
-    there (.ci/run installs it): this test is never skipped there."""
+def test_the_sites_math_renders_offline_in_a_browser(docs):
+    """A page of the site with math (the declaration tutorial, doc/mechanics/tutorial.md),
+    opened from the file in headless Chromium with every connection refused: MathJax
+    (bundled, sphinx-mathjax-offline) turns the LaTeX into its output elements
+    (mjx-container). A MathJax fetched from a CDN leaves the raw \\(...\\) text. Every page
+    loads the one bundle; the equations page (118 elements) took 10 s of a browser on an
+    idle machine against 1.6 s for this one. In CI chromium must be there (.ci/run installs
+    it): this test is never skipped there."""
     assert CHROMIUM is not None, 'CI=true and no chromium: .ci/run installs it'
     out, _ = docs
-    page = out / 'mechanics' / 'systems.html'
+    page = out / 'mechanics' / 'tutorial.html'
     math = page.read_text().count('class="math notranslate nohighlight"')
     dom = rendered_dom(page)
     rendered = dom.count('<mjx-container')
     print(f'{page.name}: {rendered} of {math} math elements rendered by MathJax')
-    assert math > 10 and rendered > 0, dom[:2000]
+    assert math >= 5 and rendered > 0, dom[:2000]
 
 
 def test_every_parameter_has_a_description_and_a_type(docs):

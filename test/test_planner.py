@@ -155,7 +155,7 @@ def quaternion(x=0.0, y=0.0, z=0.0, w=0.0):
 
 
 def test_yaw_of_normalises_huge_and_non_unit_quaternions_and_names_bad_ones():
-    from nh_sim.nodes.planner_node import yaw_of
+    from nh_sim.nodes.goal_checks import yaw_of
     assert yaw_of(quaternion(z=1e200)) == pytest.approx(math.pi)  # OverflowError before
     assert yaw_of(quaternion(z=1e308, w=1e308)) == pytest.approx(math.pi / 2)
     assert yaw_of(quaternion(z=2.0, w=2.0)) == pytest.approx(math.pi / 2)
@@ -166,7 +166,7 @@ def test_yaw_of_normalises_huge_and_non_unit_quaternions_and_names_bad_ones():
 
 
 def test_positions_are_bounded():
-    from nh_sim.nodes.planner_node import POSITION_BOUND, pose_problem
+    from nh_sim.nodes.goal_checks import POSITION_BOUND, pose_problem
     assert pose_problem(POSITION_BOUND, -POSITION_BOUND, 0.0) is None
     assert 'beyond' in pose_problem(1e200, 0.0, 0.0)  # killed the plan before
     assert 'beyond' in pose_problem(0.0, -2e6, 0.0)

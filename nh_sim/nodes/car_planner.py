@@ -33,8 +33,8 @@ from nh_sim.nodes import msgs
 from nh_sim.nodes.goal_answers import GoalAnswers
 from nh_sim.nodes.parameters import Spec, declare, physical_specs
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
-from nh_sim.nodes.planner_node import (DIAGNOSTICS_PERIOD, PLAN_POINTS, goal_problem,
-                                       pose_problem, yaw_of)
+from nh_sim.nodes.goal_checks import goal_problem, pose_problem, yaw_of
+from nh_sim.nodes.planner_node import DIAGNOSTICS_PERIOD, PLAN_POINTS
 from nh_sim.nodes.sim_node import NEWEST, QOS
 
 CAR_PARAMETERS = ('wheelbase', 'max_steering_angle', 'max_steering_rate')

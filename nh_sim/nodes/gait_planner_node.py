@@ -43,7 +43,7 @@ from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
 from nh_sim.nodes.plan_answers import PlanAnswers
 from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
-from nh_sim.nodes.planner_node import goal_problem, pose_problem, yaw_of
+from nh_sim.nodes.goal_checks import goal_problem, pose_problem, yaw_of
 from nh_sim.nodes.sim_node import NEWEST, QOS
 
 DEFAULTS = GaitSettings()

@@ -31,6 +31,7 @@ from std_msgs.msg import Float64MultiArray
 from nh_sim.control import steering, tracking
 from nh_sim.nodes import msgs
 from nh_sim.nodes.goal_answers import GoalAnswers
+from nh_sim.nodes.goal_checks import goal_problem, point_problem, pose_problem, yaw_of
 from nh_sim.nodes.guarded import GuardedNode
 from nh_sim.nodes.lateness import Lateness
 from nh_sim.nodes.parameters import ParameterError, Spec, declare, physical_specs, refusal
@@ -38,7 +39,6 @@ from nh_sim.nodes.plant_parameters import PlantParameters, plant_specs
 from nh_sim.nodes.sim_node import NEWEST, QOS
 
 DEFAULTS = steering.Settings()
-POSITION_BOUND = 1e6   # m: goals and odometry with |x| or |y| beyond are refused
 STOPPED_SPEED = tracking.STOPPED_SPEED
 PLAN_POINTS = 60
 DIAGNOSTICS_PERIOD = 1.0  # s of wall time
@@ -79,51 +79,6 @@ SPECS = [
          read_only=True, choices=tuple(tracking.PLANTS) + ('car', 'trailer')),
 ]
 SETTINGS = [f.name for f in dataclasses.fields(steering.Settings)]
-
-
-def yaw_of(q) -> float | str:
-    """The yaw of a quaternion message, normalised first; or (a str) why it has none.
-
-    Scaled by its largest component before the norm, so no square overflows.
-    """
-    components = np.array([q.w, q.x, q.y, q.z], dtype=float)
-    if not np.all(np.isfinite(components)):
-        return 'non-finite orientation'
-    largest = np.max(np.abs(components))
-    if largest == 0.0:
-        return 'zero orientation quaternion'
-    scaled = components / largest
-    w, x, y, z = scaled / np.linalg.norm(scaled)
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-
-
-def pose_problem(x: float, y: float, yaw) -> str | None:
-    if isinstance(yaw, str):
-        return yaw
-    if not (math.isfinite(x) and math.isfinite(y)):
-        return 'non-finite position'
-    if max(abs(x), abs(y)) > POSITION_BOUND:
-        return f'position ({x:.6g}, {y:.6g}) beyond |x|, |y| <= {POSITION_BOUND:g} m'
-    return None
-
-
-def point_problem(x: float, y: float, z: float) -> str | None:
-    """Why (x, y, z) cannot be a pose of the Heisenberg system, or None."""
-    if not all(math.isfinite(v) for v in (x, y, z)):
-        return 'non-finite position'
-    if max(abs(x), abs(y), abs(z)) > POSITION_BOUND:
-        return f'position ({x:.6g}, {y:.6g}, {z:.6g}) beyond {POSITION_BOUND:g} m'
-    return None
-
-
-def goal_problem(msg: PoseStamped, frame_id: str, yaw=0.0) -> str | None:
-    """Why the goal_pose ``msg`` (with ``yaw``, :func:`yaw_of` its orientation where that
-    counts) cannot be taken: a :func:`pose_problem`, or a frame other than ``frame_id``."""
-    position = msg.pose.position
-    problem = pose_problem(position.x, position.y, yaw)
-    if problem is None and msg.header.frame_id != frame_id:
-        problem = f"frame '{msg.header.frame_id}': goals must be in '{frame_id}'"
-    return problem
 
 
 class PlannerNode(GuardedNode):
