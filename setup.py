@@ -39,7 +39,7 @@ setup(
         'declared': declared,
         'docs': docs,
         'fast': fast,
-        # pytest-xdist: three workers (pytest.ini); pytest-randomly: random order, seed printed
+        # pytest-xdist: four workers (pytest.ini); pytest-randomly: random order, seed printed
         'test': ['hypothesis', 'pytest', 'pytest-xdist', 'pytest-randomly', *declared,
                  'colcon-common-extensions', *record, *docs, *peers, *fast],
         'plot': ['matplotlib'],

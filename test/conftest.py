@@ -4,8 +4,8 @@ Before anything imports rclpy: DDS discovery is confined to this host and the
 session gets its own random ROS domain, so parallel runs never cross and no
 discovery traffic reaches the external network. ``NH_SIM_TEST_DOMAIN_ID`` chooses
 the domain instead (for runs side by side that must not meet). Under pytest-xdist
-(``-n 3``, the default in pytest.ini) worker k runs in domain base + 10 k, so the
-workers' nodes never meet either: with ``NH_SIM_TEST_DOMAIN_ID=52``, domains 52, 62, 72.
+(``-n 4``, the default in pytest.ini) worker k runs in domain base + 10 k, so the
+workers' nodes never meet either: with ``NH_SIM_TEST_DOMAIN_ID=52``, domains 52, 62, 72, 82.
 Stepping is interpreted (``NH_SIM_COMPILE=0`` unless set) but in test/test_compiled.py.
 """
 
@@ -15,7 +15,7 @@ import random
 os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
 # the session's base, chosen once: xdist's workers inherit it from the controller
 os.environ['NH_SIM_TEST_DOMAIN_ID'] = BASE = os.environ.get('NH_SIM_TEST_DOMAIN_ID') \
-    or str(random.SystemRandom().randint(1, 81))  # + 20 <= 101
+    or str(random.SystemRandom().randint(1, 71))  # + 30 <= 101
 WORKER = int(os.environ.get('PYTEST_XDIST_WORKER', 'gw0').removeprefix('gw'))
 os.environ['ROS_DOMAIN_ID'] = str(int(BASE) + 10 * WORKER)
 os.environ.pop('ROS_STATIC_PEERS', None)

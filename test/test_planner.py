@@ -319,10 +319,16 @@ def test_speed_limits_lengthen_the_horizon_or_refuse(quick, loop, probe):
         quick.assert_arrived(goal, status)
         assert status['speed_limits'] == 'horizon lengthened to 3 s'
         assert max(abs(c.linear.x) for c in commands) <= 0.1 * 1.001
-        status, commands = quick.drive_to((9e5, 0.0, 0.0), 5.0)
+        before = len(quick.commands)
+        status, _ = quick.drive_to((9e5, 0.0, 0.0), 5.0)
         assert status['state'] == 'refused' and status['speed_limits'].startswith('goal refused')
-        assert len(commands) == 1 and commands[0].linear.x == 0.0
+        # the refusal's one zero command, on cmd_vel: it may come after the status (a
+        # run with a core kept busy read the status first)
+        quick.probe.wait_for(lambda: len(quick.commands) > before, 10.0,
+                             'the zero command of the refused goal')
         quick.assert_quiet()
+        commands = quick.commands[before:]
+        assert len(commands) == 1 and commands[0].linear.x == 0.0
         assert 'refused' in loop[1].output()
     finally:
         probe.set_parameters(f'{NS}/planner', max_speed=2.0)
