@@ -97,8 +97,15 @@ def test_the_stabiliser_balances_then_follows_a_commanded_heading_in_lock_step(
         sims.append(NodeProcess('bicycle_sim', '--params-file',
                                 str(REPO / 'config/bicycle_sim.yaml'), '-r', f'__ns:={ns}',
                                 '-p', 'lockstep:=true', '-p', 'real_time_factor:=0.0',
+                                '-p', 'paused:=true',
                                 '-p', f'initial_state:={upright(speed, 0.1).tolist()}'))
     try:
+        # unpaused once the probe hears both topics: a lock-step pair runs seconds of stamp
+        # time in a wall second, and what it published before the probe's readers matched is
+        # not theirs (a run with four workers had no joint_states between 6 and 8 s)
+        for ns in RUNS.values():
+            probe.wait_for(lambda: joints[ns] and odoms[ns], 90.0, f'the paused {ns} heard')
+            assert probe.set_parameters(f'{ns}/bicycle_sim', paused=False)[0].successful
         sent = {}
         for ns in RUNS.values():
             probe.wait_for(lambda: joints[ns] and stamp_seconds(joints[ns][-1]) >= COMMAND_AT,
@@ -124,7 +131,8 @@ def test_the_stabiliser_balances_then_follows_a_commanded_heading_in_lock_step(
             yaw = np.array([-yaw_of((o.pose.pose.orientation.w, o.pose.pose.orientation.x,
                                      o.pose.pose.orientation.y, o.pose.pose.orientation.z))
                             for o in odoms[ns]])
-            before = (times > 6.0) & (times <= COMMAND_AT)
+            before = (times > 6.0) & (times <= sent[ns])
+            assert np.any(before), f'no joint_states of {ns} between 6 s and the command'
             after = yaw_times >= sent[ns] + SETTLED
             print(f'{ns} ({speed} m/s): |roll| before the command below '
                   f'{np.max(np.abs(roll[before])):.1e} rad; heading command at '
