@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from geometry_msgs.msg import PoseStamped
 
 POSITION_BOUND = 1e6   # m: goals and odometry with |x| or |y| beyond are refused
 
