@@ -29,8 +29,12 @@ taken again interpreted for the fault it reports (nh_sim.simulation).
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import os
+
+_compiles = 0  # the compiles running in this process (compiling)
+_check = None  # called as each compile begins (check_before_compiling)
 
 
 @functools.cache
@@ -68,3 +72,31 @@ def compiled(function):
     if not getattr(function, 'compilable', False) or not enabled():
         return function
     return _numba().njit(function, cache=False)
+
+
+@contextlib.contextmanager
+def compiling():
+    """The extent of a first call that compiles (a simulation's warm-up): while one runs,
+    :func:`in_progress` is true. Nothing of a compile is kept (no disk cache), so a
+    process asked to stop then may end it at once (nh_sim.main's ``StopRequest``), and
+    one asked before it begins does not begin it (:func:`check_before_compiling`)."""
+    global _compiles
+    if _check is not None:
+        _check()
+    _compiles += 1
+    try:
+        yield
+    finally:
+        _compiles -= 1
+
+
+def in_progress() -> bool:
+    """Whether a compile runs now (:func:`compiling`)."""
+    return _compiles > 0
+
+
+def check_before_compiling(check) -> None:
+    """Have ``check()`` called as each compile begins (the last one given: a process has
+    one stop request); it raises to abandon the compile."""
+    global _check
+    _check = check

@@ -13,7 +13,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
 from rclpy.signals import SignalHandlerOptions
 
-from nh_sim import console
+from nh_sim import compiled, console
 from nh_sim.mechanics.yaml_system import SystemFileError
 from nh_sim.models import (CartPendulum, ChaplyginSleigh, FallingDisk, GeneralisedRigidBody,
                            HeisenbergSystem, RollerRacer, SatelliteRotor, TodaLattice,
@@ -64,18 +64,25 @@ class StopRequest:
     in 200 start/stop cycles of disk_sim). Here the handler only records the signal; the
     spin looks at it every :data:`STOP_LATENCY` s and everything after it (executor
     shutdown, node destruction, rclpy shutdown) runs on the one thread that used rclpy.
-    A second signal while the node is still being built (a long derivation of a system
-    file) interrupts the build."""
+    The build is interrupted by a signal while it compiles the steps (nothing of a compile
+    is kept: :func:`nh_sim.compiled.compiling`; the rattleback's takes 10 s of CPU, and a
+    Ctrl-C waited for it) and by a second signal anywhere in it (a long derivation of a
+    system file: its first signal lets it finish, and the module is cached)."""
 
     def __init__(self) -> None:
         self.signals: list[int] = list(console.EARLY)  # those during the imports
         self.building = True
         for signum in (signal.SIGINT, signal.SIGTERM):
             signal.signal(signum, self._handle)
+        compiled.check_before_compiling(self._before_compiling)
 
     def _handle(self, signum, frame) -> None:
         self.signals.append(signum)
-        if self.building and len(self.signals) > 1:
+        if self.building and (len(self.signals) > 1 or compiled.in_progress()):
+            raise KeyboardInterrupt
+
+    def _before_compiling(self) -> None:
+        if self.building and self.signals:
             raise KeyboardInterrupt
 
     @property

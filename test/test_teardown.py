@@ -102,3 +102,55 @@ def test_a_ctrl_c_during_the_imports_ends_the_executable_with_code_0(tmp_path):
                              capture_output=True, text=True, timeout=60.0, cwd=tmp_path)
     assert process.returncode == 0, process.stderr
     assert process.stdout == process.stderr == ''  # no traceback, no node was built
+
+
+# sleigh_sim whose steps "compile" forever: a Python loop in place of numba's compile (its
+# passes are Python too), entered where Simulation.compile's warm-up enters numba's;
+# 'before' signals the process as the compile is about to begin, 'during' once it runs
+ENDLESS_COMPILE = '''
+import os, signal, sys
+import nh_sim.compiled as compiled
+def endless(function):
+    if not getattr(function, 'compilable', False):
+        return function
+    def compiling_forever(*args):
+        print('compiling', flush=True)
+        while True:
+            pass
+    return compiling_forever
+compiled.compiled = endless
+import nh_sim.simulation as simulation
+if {before!r}:
+    warm_up = simulation.Simulation._warm_up
+    def signalled_first(self):
+        os.kill(os.getpid(), signal.SIGINT)
+        warm_up(self)
+    simulation.Simulation._warm_up = signalled_first
+from nh_sim.main import sleigh_sim
+sys.exit(sleigh_sim())
+'''
+
+
+@pytest.mark.parametrize('before', [True, False], ids=['before the compile', 'during it'])
+def test_a_stop_requested_by_the_compile_ends_it(tmp_path, before):
+    """The compile at start (nh_sim.compiled: the rattleback's 10 s of CPU, 20-30 s on a
+    loaded machine) is not waited for: a SIGINT just before it or while it runs ends the
+    executable with code 0 and nothing else said (before: every stop of rattleback_sim
+    in bench/start_stop.py --together waited for its compile, 21-30 s, and two went past
+    the bench's 30 s)."""
+    process = subprocess.Popen(
+        [sys.executable, '-c', ENDLESS_COMPILE.format(before=before), '--ros-args', '-r',
+         '__ns:=/teardown_compile'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        stdin=subprocess.DEVNULL, start_new_session=True, text=True, cwd=tmp_path)
+    try:
+        if not before:
+            assert process.stdout.readline() == 'compiling\n'
+            os.killpg(process.pid, signal.SIGINT)
+        output, _ = process.communicate(timeout=60.0)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.communicate()
+    assert process.returncode == 0, output
+    assert 'Traceback' not in output and 'cannot start' not in output, output
+    assert 'compiling' not in output, output  # before: never begun (during: read above)
