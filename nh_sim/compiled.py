@@ -29,11 +29,11 @@ taken again interpreted for the fault it reports (nh_sim.simulation).
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import os
+import threading
 
-_compiles = 0  # the compiles running in this process (compiling)
+_compiles: list = []  # the threads compiling for a waiting one (warm_up)
 _check = None  # called as each compile begins (check_before_compiling)
 
 
@@ -74,25 +74,39 @@ def compiled(function):
     return _numba().njit(function, cache=False)
 
 
-@contextlib.contextmanager
-def compiling():
-    """The extent of a first call that compiles (a simulation's warm-up): while one runs,
-    :func:`in_progress` is true. Nothing of a compile is kept (no disk cache), so a
-    process asked to stop then may end it at once (nh_sim.main's ``StopRequest``), and
-    one asked before it begins does not begin it (:func:`check_before_compiling`)."""
-    global _compiles
+def warm_up(call) -> None:
+    """``call()``, a first call that compiles, run on a thread of its own while the calling
+    thread waits for it (and raises what it raised). Nothing of a compile is kept (no
+    disk cache), so the wait may be given up: nh_sim.main's ``StopRequest`` raises
+    KeyboardInterrupt into it when the process is asked to stop (the rattleback's compile
+    is 10 s of CPU, and a Ctrl-C waited for it), and a process asked before the compile
+    begins does not begin it (:func:`check_before_compiling`). numba's own code is never
+    interrupted: an exception raised inside it lands in ctypes callbacks and half-made
+    llvmlite objects (bench/start_stop.py ``--together`` printed both)."""
     if _check is not None:
         _check()
-    _compiles += 1
-    try:
-        yield
-    finally:
-        _compiles -= 1
+    raised = []
+
+    def compile_() -> None:
+        try:
+            call()
+        except BaseException as error:  # noqa: BLE001 -- raised again by the waiting thread
+            raised.append(error)
+
+    thread = threading.Thread(target=compile_, name='nh_sim compile', daemon=True)
+    _compiles.append(thread)
+    thread.start()
+    while thread.is_alive():
+        thread.join(0.1)  # a signal's handler runs here, on the waiting thread
+    _compiles.remove(thread)
+    if raised:
+        raise raised[0]
 
 
 def in_progress() -> bool:
-    """Whether a compile runs now (:func:`compiling`)."""
-    return _compiles > 0
+    """Whether a compile runs now: one waited for, or one whose wait was given up (the
+    process then ends without waiting for it, nh_sim.main)."""
+    return any(thread.is_alive() for thread in _compiles)
 
 
 def check_before_compiling(check) -> None:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from nh_sim.compiled import compilable, compile_errors, compiled, compiling
+from nh_sim.compiled import compilable, compile_errors, compiled, warm_up
 from nh_sim.integrators import rk4_step
 from nh_sim.models.base import Model
 
@@ -95,8 +95,7 @@ class FleetSimulation:
             return
         self._steps = compiled(batch_steps(compiled(compilable(self._rates)), self.dt))
         try:
-            with compiling():
-                self._steps(self.states, self.commands, 0)
+            warm_up(lambda: self._steps(self.states, self.commands, 0))
         except compile_errors() as error:
             self._compiling, self.compile_problem = False, str(error).splitlines()[0]
             self._steps = self._interpreted

@@ -65,8 +65,9 @@ class StopRequest:
     spin looks at it every :data:`STOP_LATENCY` s and everything after it (executor
     shutdown, node destruction, rclpy shutdown) runs on the one thread that used rclpy.
     The build is interrupted by a signal while it compiles the steps (nothing of a compile
-    is kept: :func:`nh_sim.compiled.compiling`; the rattleback's takes 10 s of CPU, and a
-    Ctrl-C waited for it) and by a second signal anywhere in it (a long derivation of a
+    is kept: :func:`nh_sim.compiled.warm_up`; the rattleback's takes 10 s of CPU, and a
+    Ctrl-C waited for it; the process then ends without waiting for the compile) and by a
+    second signal anywhere in it (a long derivation of a
     system file: its first signal lets it finish, and the module is cached)."""
 
     def __init__(self) -> None:
@@ -149,6 +150,10 @@ def run_node(executable: str, make_node, args=None) -> int:
         rclpy.try_shutdown()
         stuck.cancel()
         faulthandler.cancel_dump_traceback_later()
+        if compiled.in_progress():  # given up on (StopRequest): not waited for
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(code)
     return 0
 
 

@@ -8,11 +8,12 @@ use it directly, so what they check is exactly what the node runs.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
 
-from nh_sim.compiled import compile_errors, compiled, compiling
+from nh_sim.compiled import compile_errors, compiled, warm_up
 from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.integrators import (DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl,
                                 controlled_steps, fixed_steps, tolerance_problem)
@@ -173,15 +174,15 @@ class Simulation:
         interpreted and ``compile_problem`` says why."""
         x, u, t = self._values, self._inputs, self.mode_time
         try:
-            with compiling():
-                if self.integrator in ERROR_CONTROLLED:
-                    control = self._control
-                    control._cover(t, x, u, self.dt, self.dt, control._field(t, x, u), 0.0,
-                                   0, self._after_step is not None)
-                elif self._steps is not None:
-                    self._steps(0, self.dt, x, u, 0)
-                else:
-                    self._stepper(t, x, u)
+            if self.integrator in ERROR_CONTROLLED:
+                control = self._control
+                warm_up(functools.partial(control._cover, t, x, u, self.dt, self.dt,
+                                          control._field(t, x, u), 0.0, 0,
+                                          self._after_step is not None))
+            elif self._steps is not None:
+                warm_up(functools.partial(self._steps, 0, self.dt, x, u, 0))
+            else:
+                warm_up(functools.partial(self._stepper, t, x, u))
         except (ArithmeticError, ValueError):  # compiled all the same; a step will say
             pass
         except compile_errors() as error:

@@ -105,8 +105,9 @@ def test_a_ctrl_c_during_the_imports_ends_the_executable_with_code_0(tmp_path):
 
 
 # sleigh_sim whose steps "compile" forever: a Python loop in place of numba's compile (its
-# passes are Python too), entered where Simulation.compile's warm-up enters numba's;
-# 'before' signals the process as the compile is about to begin, 'during' once it runs
+# passes are Python too), run where Simulation.compile's warm-up runs numba's (a thread of
+# its own, nh_sim.compiled.warm_up); 'before' signals the process as the compile is about
+# to begin, 'during' once it runs
 ENDLESS_COMPILE = '''
 import os, signal, sys
 import nh_sim.compiled as compiled
