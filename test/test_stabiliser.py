@@ -317,10 +317,13 @@ def test_answers_late_past_the_delay_margin_or_half_of_it_are_said_at_once(cart,
     0.07 s late, past half of it (a varying delay loses a loop before a constant one of the
     margin does), is a WARN, before the mean of the last ten comes near the margin. In time
     again, each clears. (0.2 or 0.21 s, 0.07 or 0.08: an earlier test's stamps 3 ns apart
-    may have set the smallest gap.)"""
-    for _ in range(2):  # the period
+    may have set the smallest gap.) It starts in time: the node is the module's, and an
+    earlier test's stamps may have left a late answer in the last ten (a 10 s jump ahead:
+    mean 1.0 s, an ERROR before this test's first late answer; seed 488797761)."""
+    for _ in range(12):  # the period, and the last ten in time
         cart.answer(joints(phi=0.01))
-    assert cart.status()['delay_margin'] == '0.1'
+    status = cart.status()
+    assert status['delay_margin'] == '0.1' and status['_level'] == DiagnosticStatus.OK, status
     for _ in range(late):
         cart.answer(joints(phi=0.01), stamp=cart.stamp + gap * PERIOD_NS)
     status = cart.status()
