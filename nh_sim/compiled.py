@@ -82,7 +82,11 @@ def warm_up(call) -> None:
     is 10 s of CPU, and a Ctrl-C waited for it), and a process asked before the compile
     begins does not begin it (:func:`check_before_compiling`). numba's own code is never
     interrupted: an exception raised inside it lands in ctypes callbacks and half-made
-    llvmlite objects (bench/start_stop.py ``--together`` printed both)."""
+    llvmlite objects (bench/start_stop.py ``--together`` printed both). Where compiling
+    is off there is no compile: ``call()`` on the calling thread."""
+    if not enabled():
+        call()
+        return
     if _check is not None:
         _check()
     raised = []

@@ -67,8 +67,8 @@ class StopRequest:
     The build is interrupted by a signal while it compiles the steps (nothing of a compile
     is kept: :func:`nh_sim.compiled.warm_up`; the rattleback's takes 10 s of CPU, and a
     Ctrl-C waited for it; the process then ends without waiting for the compile) and by a
-    second signal anywhere in it (a long derivation of a
-    system file: its first signal lets it finish, and the module is cached)."""
+    second signal anywhere in it (a long derivation of a system file: its first signal
+    lets it finish, and the module is cached)."""
 
     def __init__(self) -> None:
         self.signals: list[int] = list(console.EARLY)  # those during the imports

@@ -119,7 +119,7 @@ def endless(function):
         while True:
             pass
     return compiling_forever
-compiled.compiled = endless
+compiled.compiled, compiled.enabled = endless, lambda: True  # numba's place, numba or not
 import nh_sim.simulation as simulation
 if {before!r}:
     warm_up = simulation.Simulation._warm_up
