@@ -33,7 +33,7 @@ import functools
 import os
 import threading
 
-_compiles: list = []  # the threads compiling for a waiting one (warm_up)
+_compiles: list = []  # each compile's end (threading.Event) while it runs (warm_up)
 _check = None  # called as each compile begins (check_before_compiling)
 
 
@@ -89,20 +89,24 @@ def warm_up(call) -> None:
         return
     if _check is not None:
         _check()
-    raised = []
+    raised, finished = [], threading.Event()
 
     def compile_() -> None:
         try:
             call()
         except BaseException as error:  # noqa: BLE001 -- raised again by the waiting thread
             raised.append(error)
+        finally:
+            finished.set()
 
-    thread = threading.Thread(target=compile_, name='nh_sim compile', daemon=True)
-    _compiles.append(thread)
-    thread.start()
-    while thread.is_alive():
-        thread.join(0.1)  # a signal's handler runs here, on the waiting thread
-    _compiles.remove(thread)
+    _compiles.append(finished)
+    threading.Thread(target=compile_, name='nh_sim compile', daemon=True).start()
+    # waited for on an Event, not by Thread.join: a join that a signal's exception
+    # interrupts marks the thread dead while it runs on (CPython 3.11's threading,
+    # python/cpython#90882), and in_progress() would say no compile runs
+    while not finished.wait(0.1):  # a signal's handler runs here, on the waiting thread
+        pass
+    _compiles.remove(finished)
     if raised:
         raise raised[0]
 
@@ -110,7 +114,7 @@ def warm_up(call) -> None:
 def in_progress() -> bool:
     """Whether a compile runs now: one waited for, or one whose wait was given up (the
     process then ends without waiting for it, nh_sim.main)."""
-    return any(thread.is_alive() for thread in _compiles)
+    return any(not finished.is_set() for finished in _compiles)
 
 
 def check_before_compiling(check) -> None:

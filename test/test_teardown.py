@@ -107,14 +107,18 @@ def test_a_ctrl_c_during_the_imports_ends_the_executable_with_code_0(tmp_path):
 # sleigh_sim whose steps "compile" forever: a Python loop in place of numba's compile (its
 # passes are Python too), run where Simulation.compile's warm-up runs numba's (a thread of
 # its own, nh_sim.compiled.warm_up); 'before' signals the process as the compile is about
-# to begin, 'during' once it runs
+# to begin, 'during' once it runs. The process must end without its exit handlers while the
+# compile runs (os._exit): beside it they may find what it half made (logging.shutdown met
+# a logging handler half made by an import of numba's compile, bench/start_stop.py
+# --together, once in 3600 stops)
 ENDLESS_COMPILE = '''
-import os, signal, sys
+import atexit, os, signal, sys
 import nh_sim.compiled as compiled
 def endless(function):
     if not getattr(function, 'compilable', False):
         return function
     def compiling_forever(*args):
+        atexit.register(print, 'exit handlers ran beside the compile', flush=True)
         print('compiling', flush=True)
         while True:
             pass
@@ -138,7 +142,9 @@ def test_a_stop_requested_by_the_compile_ends_it(tmp_path, before):
     loaded machine) is not waited for: a SIGINT just before it or while it runs ends the
     executable with code 0 and nothing else said (before: every stop of rattleback_sim
     in bench/start_stop.py --together waited for its compile, 21-30 s, and two went past
-    the bench's 30 s)."""
+    the bench's 30 s), and its exit handlers do not run beside the compile (a wait for
+    the compile's thread by Thread.join, interrupted by the stop, marked the thread dead:
+    python/cpython#90882)."""
     process = subprocess.Popen(
         [sys.executable, '-c', ENDLESS_COMPILE.format(before=before), '--ros-args', '-r',
          '__ns:=/teardown_compile'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -155,3 +161,4 @@ def test_a_stop_requested_by_the_compile_ends_it(tmp_path, before):
     assert process.returncode == 0, output
     assert 'Traceback' not in output and 'cannot start' not in output, output
     assert 'compiling' not in output, output  # before: never begun (during: read above)
+    assert 'exit handlers' not in output, output
