@@ -180,7 +180,8 @@ def cpu_seconds(pid):
 def node_rate(node, executable):
     """(real-time factor, simulated seconds per CPU second of the node) of ``executable``
     from its shipped config at rtf 0 with /clock and the subscriber process: the first
-    from /diagnostics (median after the first two reports), the second over the same
+    from /diagnostics (median after the first two reports once the steps are compiled,
+    where they compile: in the background, stepping interpreted), the second over the same
     reports from the node's CPU time (what a quiet core gives; the machine's load
     does not enter it)."""
     ns = f'/bench_{executable}'
@@ -195,10 +196,12 @@ def node_rate(node, executable):
         for status in array.status:
             if status.name.startswith(ns):
                 values = {kv.key: kv.value for kv in status.values}
+                if values.get('stepping') == 'compiling':  # interpreted until it ends
+                    continue
                 reports.append((float(values['real_time_factor']), float(values['sim_time']),
                                 cpu_seconds(sim.process.pid)))
     sub = node.create_subscription(DiagnosticArray, '/diagnostics', on_diagnostics, QOS)
-    spin_until(node, lambda: len(reports) >= 6, 40.0)
+    spin_until(node, lambda: len(reports) >= 6, 90.0)  # (a compile: up to 30 s at rtf 0)
     sim.stop()
     subscriber.stop()
     node.destroy_subscription(sub)

@@ -33,7 +33,8 @@ import functools
 import os
 import threading
 
-_compiles: list = []  # each compile's end (threading.Event) while it runs (warm_up)
+_compiles: list = []  # the compiles that run now (Compile)
+_waits = 0  # the threads waiting for one (warm_up)
 _check = None  # called as each compile begins (check_before_compiling)
 
 
@@ -74,47 +75,81 @@ def compiled(function):
     return _numba().njit(function, cache=False)
 
 
+class Compile:
+    """A first call that compiles, ``call()``, on a thread of its own (:func:`in_background`):
+    ``done`` once it returned or raised, and ``raised`` what it raised (or None)."""
+
+    def __init__(self, call) -> None:
+        self.raised: BaseException | None = None
+        self._finished = threading.Event()
+        self._call = call
+
+    def _run(self) -> None:
+        try:
+            self._call()
+        except BaseException as error:  # noqa: BLE001 -- for the thread that takes the result
+            self.raised = error
+        finally:
+            self._finished.set()
+            _compiles.remove(self)
+
+    @property
+    def done(self) -> bool:
+        return self._finished.is_set()
+
+    def wait(self, timeout: float) -> bool:
+        """Whether it is done within ``timeout`` s. An Event's wait, not Thread.join: a
+        join that a signal's exception interrupts marks the thread dead while it runs on
+        (CPython 3.11's threading, python/cpython#90882), and :func:`in_progress` would
+        say no compile runs."""
+        return self._finished.wait(timeout)
+
+
+def in_background(call) -> Compile:
+    """``call()``, a first call that compiles, started on a thread of its own, not waited
+    for (a simulator steps interpreted meanwhile: nh_sim.simulation). A process asked to
+    stop before it begins does not begin it (:func:`check_before_compiling`). Where
+    compiling is off there is no compile: ``call()`` now, on the calling thread."""
+    job, compiling = Compile(call), enabled()
+    if compiling and _check is not None:
+        _check()
+    _compiles.append(job)
+    if compiling:
+        threading.Thread(target=job._run, name='nh_sim compile', daemon=True).start()
+    else:
+        job._run()
+    return job
+
+
 def warm_up(call) -> None:
     """``call()``, a first call that compiles, run on a thread of its own while the calling
     thread waits for it (and raises what it raised). Nothing of a compile is kept (no
     disk cache), so the wait may be given up: nh_sim.main's ``StopRequest`` raises
-    KeyboardInterrupt into it when the process is asked to stop (the rattleback's compile
-    is 10 s of CPU, and a Ctrl-C waited for it), and a process asked before the compile
-    begins does not begin it (:func:`check_before_compiling`). numba's own code is never
-    interrupted: an exception raised inside it lands in ctypes callbacks and half-made
-    llvmlite objects (bench/start_stop.py ``--together`` printed both). Where compiling
-    is off there is no compile: ``call()`` on the calling thread."""
-    if not enabled():
-        call()
-        return
-    if _check is not None:
-        _check()
-    raised, finished = [], threading.Event()
+    KeyboardInterrupt into it when the process is asked to stop (:func:`waiting`; the
+    rattleback's compile is 10 s of CPU, and a Ctrl-C waited for it). numba's own code is
+    never interrupted: an exception raised inside it lands in ctypes callbacks and
+    half-made llvmlite objects (bench/start_stop.py ``--together`` printed both)."""
+    global _waits
+    job = in_background(call)
+    _waits += 1
+    try:
+        while not job.wait(0.1):  # a signal's handler runs here, on the waiting thread
+            pass
+    finally:
+        _waits -= 1
+    if job.raised is not None:
+        raise job.raised
 
-    def compile_() -> None:
-        try:
-            call()
-        except BaseException as error:  # noqa: BLE001 -- raised again by the waiting thread
-            raised.append(error)
-        finally:
-            finished.set()
 
-    _compiles.append(finished)
-    threading.Thread(target=compile_, name='nh_sim compile', daemon=True).start()
-    # waited for on an Event, not by Thread.join: a join that a signal's exception
-    # interrupts marks the thread dead while it runs on (CPython 3.11's threading,
-    # python/cpython#90882), and in_progress() would say no compile runs
-    while not finished.wait(0.1):  # a signal's handler runs here, on the waiting thread
-        pass
-    _compiles.remove(finished)
-    if raised:
-        raise raised[0]
+def waiting() -> bool:
+    """Whether a thread waits for a compile now (:func:`warm_up`)."""
+    return _waits > 0
 
 
 def in_progress() -> bool:
-    """Whether a compile runs now: one waited for, or one whose wait was given up (the
-    process then ends without waiting for it, nh_sim.main)."""
-    return any(not finished.is_set() for finished in _compiles)
+    """Whether a compile runs now: in the background, waited for, or one whose wait was
+    given up (the process then ends without waiting for it, nh_sim.main)."""
+    return any(not job.done for job in _compiles)
 
 
 def check_before_compiling(check) -> None:

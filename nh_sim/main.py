@@ -64,11 +64,11 @@ class StopRequest:
     in 200 start/stop cycles of disk_sim). Here the handler only records the signal; the
     spin looks at it every :data:`STOP_LATENCY` s and everything after it (executor
     shutdown, node destruction, rclpy shutdown) runs on the one thread that used rclpy.
-    The build is interrupted by a signal while it compiles the steps (nothing of a compile
-    is kept: :func:`nh_sim.compiled.warm_up`; the rattleback's takes 10 s of CPU, and a
-    Ctrl-C waited for it; the process then ends without waiting for the compile) and by a
-    second signal anywhere in it (a long derivation of a system file: its first signal
-    lets it finish, and the module is cached)."""
+    The build is interrupted by a signal while it waits for a compile (fleet_sim's batch:
+    nothing of a compile is kept, :func:`nh_sim.compiled.warm_up`; a simulator's steps
+    compile in the background, not waited for) and by a second signal anywhere in it (a
+    long derivation of a system file: its first signal lets it finish, and the module is
+    cached). A process stopped while a compile runs ends without waiting for it."""
 
     def __init__(self) -> None:
         self.signals: list[int] = list(console.EARLY)  # those during the imports
@@ -79,7 +79,7 @@ class StopRequest:
 
     def _handle(self, signum, frame) -> None:
         self.signals.append(signum)
-        if self.building and (len(self.signals) > 1 or compiled.in_progress()):
+        if self.building and (len(self.signals) > 1 or compiled.waiting()):
             raise KeyboardInterrupt
 
     def _before_compiling(self) -> None:

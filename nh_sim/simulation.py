@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from nh_sim.compiled import compile_errors, compiled, warm_up
+from nh_sim.compiled import compile_errors, compiled, in_background, warm_up
 from nh_sim.discrete_mechanics import LagrangianForm
 from nh_sim.integrators import (DEFAULT_TOLERANCE, ERROR_ORDERS, ErrorControl,
                                 controlled_steps, fixed_steps, tolerance_problem)
@@ -66,7 +66,8 @@ class Simulation:
             raise ValueError(f'tolerance {reason}')
         self.tolerance = tuple(float(v) for v in tolerance)
         self.steps = 0
-        self._compiling = False
+        self._compiling = self._background = False
+        self._pending = None  # (steppers, Compile): compiling in the background
         self.compile_problem = None  # why compile() left the steps interpreted
         self.model = model
         self.command = np.zeros(len(model.command_names(mode)))
@@ -99,10 +100,11 @@ class Simulation:
             if hasattr(self, 'state'):
                 self._momentum_state = self._dla.start(self.state)
 
-    def _build_steppers(self) -> None:
-        """The model's stepper (or error control) of the mode, compiled if asked."""
+    def _steppers(self, compiling: bool) -> dict:
+        """The model's stepper (or error control) of the mode, compiled if ``compiling``: the
+        attributes :meth:`step` and :meth:`advance` step by."""
         model = self._model
-        machine = compiled if self._compiling else (lambda function: function)
+        machine = compiled if compiling else (lambda function: function)
 
         def projection_of(step):
             """The model's constrain after every step where it may act: within the loop
@@ -122,40 +124,56 @@ class Simulation:
             fast_projection = None if projection is None else tuple(map(machine, projection))
             machine_code = fast is not pair and (projection is None
                                                  or fast_projection[0] is not projection[0])
-            self._control = self._stepper = ErrorControl(
-                field, fast if machine_code else pair, rtol, atol, order,
-                cover=compiled(controlled_steps(fast, order, fast_projection))
-                if machine_code else None, projection=projection)
-            # the same steps interpreted: where the compiled ones end in a fault, they name it
-            self._fallback = ErrorControl(field, pair, rtol, atol, order,
-                                          projection=projection) if machine_code else None
-            self._after_step = self._constrained if constrains(model, self.mode) \
-                and projection is None else None
-            self._steps = None
-        else:
-            step = model.stepper(self.mode, self.dt)
-            self._stepper = step if self.integrator == 'dla' else machine(step)  # (dla: unused)
-            self._fallback = None if self._stepper is step else step
-            # n steps in one call where nothing acts between them but a projection (no
-            # fault)
-            projection = projection_of(step)
-            free = self.integrator == 'rk4' and type(model).fault is Model.fault and \
-                self.mode == 'dynamic' and (projection is not None
-                                            or not constrains(model, self.mode))
-            fast = machine if self._stepper is not step else (lambda function: function)
-            self._steps = fast(fixed_steps(self._stepper, projection and fast(projection[0]))) \
-                if free else None
-        if self._compiling and hasattr(self, '_values'):
-            self._warm_up()
+            control = ErrorControl(field, fast if machine_code else pair, rtol, atol, order,
+                                   cover=compiled(controlled_steps(fast, order, fast_projection))
+                                   if machine_code else None, projection=projection)
+            return {
+                '_control': control, '_stepper': control, '_steps': None,
+                # the same steps interpreted: where the compiled ones end in a fault, they
+                # name it
+                '_fallback': ErrorControl(field, pair, rtol, atol, order,
+                                          projection=projection) if machine_code else None,
+                '_after_step': self._constrained if constrains(model, self.mode)
+                and projection is None else None}
+        step = model.stepper(self.mode, self.dt)
+        stepper = step if self.integrator == 'dla' else machine(step)  # (dla: unused)
+        # n steps in one call where nothing acts between them but a projection (no fault)
+        projection = projection_of(step)
+        free = self.integrator == 'rk4' and type(model).fault is Model.fault and \
+            self.mode == 'dynamic' and (projection is not None
+                                        or not constrains(model, self.mode))
+        fast = machine if stepper is not step else (lambda function: function)
+        return {'_stepper': stepper, '_fallback': None if stepper is step else step,
+                '_steps': fast(fixed_steps(stepper, projection and fast(projection[0])))
+                if free else None}
 
-    def compile(self) -> 'Simulation':
+    def _build_steppers(self) -> None:
+        """The model's steppers: compiled now where :meth:`compile` waits, else
+        interpreted, and compiled in the background where it does not wait (a compile of
+        an earlier model is not taken)."""
+        self._pending = None
+        waits = self._compiling and not self._background
+        self.__dict__.update(self._steppers(waits))
+        if not self._compiling or not hasattr(self, '_values'):
+            return
+        if waits:
+            self._warm_up()
+            return
+        steppers = self._steppers(True)
+        if steppers['_fallback'] is not None:  # (else nothing compiles: interpreted)
+            self._pending = steppers, in_background(self._first_call(steppers))
+
+    def compile(self, wait: bool = True) -> 'Simulation':
         """Step by machine code from now on where the model's steps are compilable and
         compiling is on (:mod:`nh_sim.compiled`): the same trajectory as interpreted (the
         same arithmetic). They compile now, by a call on the current state whose result
         is dropped (0.3–10 s of CPU, doc/building.md), and again for every new model
-        (parameters)."""
+        (parameters). With ``wait=False`` (the simulator node) they compile on a thread of
+        their own, the steps going on interpreted meanwhile (``stepping`` 'compiling'), and
+        the compiled ones are taken at the first step after the compile ended: bitwise
+        the same trajectory, so the switch is seen only in the time a step takes."""
         if not self._compiling:
-            self._compiling = True
+            self._compiling, self._background = True, not wait
             previous = getattr(self, '_control', None)
             self._build_steppers()
             if previous is not None:  # the step size and stored rate go on
@@ -165,29 +183,62 @@ class Simulation:
     @property
     def stepping(self) -> str:
         """'compiled' where the steps between publish instants run as machine code
-        (:meth:`compile`), else 'interpreted'."""
-        return 'interpreted' if self._fallback is None else 'compiled'
+        (:meth:`compile`), 'compiling' while they compile in the background, else
+        'interpreted' (a compile that ended is taken here too: a paused simulation says
+        so before its next step)."""
+        if self._pending is not None:
+            self._take_compiled()
+        if self._fallback is not None:
+            return 'compiled'
+        return 'interpreted' if self._pending is None else 'compiling'
+
+    def _first_call(self, steppers: dict):
+        """The call of ``steppers`` on the current state that compiles them (its result
+        is dropped)."""
+        x, u, t = self._values, self._inputs, self.mode_time
+        if self.integrator in ERROR_CONTROLLED:
+            control = steppers['_control']
+            return functools.partial(control._cover, t, x, u, self.dt, self.dt,
+                                     control._field(t, x, u), 0.0, 0,
+                                     steppers['_after_step'] is not None)
+        if steppers['_steps'] is not None:
+            return functools.partial(steppers['_steps'], 0, self.dt, x, u, 0)
+        return functools.partial(steppers['_stepper'], t, x, u)
 
     def _warm_up(self) -> None:
-        """Compile the steps by a call on the current state, its result dropped; where
-        numba cannot compile them (a system file's equations it cannot type), they stay
-        interpreted and ``compile_problem`` says why."""
-        x, u, t = self._values, self._inputs, self.mode_time
+        """Compile the steps by their first call, waited for; where numba cannot compile
+        them (a system file's equations it cannot type), they stay interpreted and
+        ``compile_problem`` says why."""
         try:
-            if self.integrator in ERROR_CONTROLLED:
-                control = self._control
-                warm_up(functools.partial(control._cover, t, x, u, self.dt, self.dt,
-                                          control._field(t, x, u), 0.0, 0,
-                                          self._after_step is not None))
-            elif self._steps is not None:
-                warm_up(functools.partial(self._steps, 0, self.dt, x, u, 0))
-            else:
-                warm_up(functools.partial(self._stepper, t, x, u))
+            warm_up(self._first_call(self.__dict__))
         except (ArithmeticError, ValueError):  # compiled all the same; a step will say
             pass
         except compile_errors() as error:
-            self._compiling, self.compile_problem = False, str(error).splitlines()[0]
-            self._build_steppers()
+            self._compile_failed(error)
+
+    def _compile_failed(self, error: BaseException) -> None:
+        """Interpreted steps from now on, and ``compile_problem`` says why."""
+        self._compiling = False
+        self.compile_problem = str(error).splitlines()[0] if str(error) else \
+            type(error).__name__
+        self._build_steppers()
+
+    def _take_compiled(self) -> None:
+        """The steps compiled in the background from now on, once they are (called by
+        :meth:`step` on its thread: at a step's boundary); the step size and stored rate
+        of the error control go on. A compile that raised but for a step's arithmetic
+        leaves the steps interpreted, and ``compile_problem`` says why."""
+        steppers, job = self._pending
+        if not job.done:
+            return
+        self._pending = None
+        if job.raised is not None and not isinstance(job.raised, (ArithmeticError, ValueError)):
+            self._compile_failed(job.raised)
+            return
+        previous = getattr(self, '_control', None)
+        self.__dict__.update(steppers)
+        if previous is not None:
+            self._control.carry_on(previous)
 
     @property
     def time(self) -> float:
@@ -233,6 +284,8 @@ class Simulation:
         tuple of floats between steps: the generated steppers work on plain floats (and
         compiled, on tuples), and the models' ``constrain`` and ``fault`` read any
         sequence (bench/stepping.py measures the bookkeeping)."""
+        if self._pending is not None:
+            self._take_compiled()
         t = (self.steps - self._reset_step) * self.dt
         self.steps += 1
         if self.fault is not None:
@@ -250,6 +303,8 @@ class Simulation:
         are one call of the stepper's loop (compiled: a publish period is one call of
         machine code), and from a step that ends non-finite on, :meth:`step` takes
         them."""
+        if self._pending is not None:
+            self._take_compiled()
         done = 0
         if self._steps is not None and self.fault is None:
             try:

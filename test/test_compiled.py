@@ -60,6 +60,61 @@ def test_every_shipped_demo_is_bitwise_the_same_compiled(compiling, executable):
         np.max(np.abs(compiled - interpreted) / np.maximum(np.abs(interpreted), 1e-300))
 
 
+def compiled_in_the_background(sim: Simulation, executable: str, change=None) -> list:
+    """(stepping, state) at each publish instant over the demo horizon of ``sim`` compiled
+    in the background: five periods while it compiles (``change(sim)`` after the second),
+    then, once the compile ended (waited for between two periods, as a node's ticks go on
+    meanwhile), the rest."""
+    period = max(1, round(1.0 / (shipped_values(executable)['publish_rate'] * sim.dt)))
+    sim.compile(wait=False)
+    rows = []
+    for k in range(round(HORIZON / (period * sim.dt))):
+        if k == 2 and change is not None:
+            change(sim)
+        if k == 5:
+            while sim.stepping == 'compiling':
+                sim._pending[1].wait(0.1)
+        rows.append((sim.stepping, sim.state))
+        sim.advance(period)
+    return rows
+
+
+@pytest.mark.parametrize('executable', ['sleigh_sim', 'cart_pendulum_sim', 'satellite_sim'])
+def test_a_compile_in_the_background_is_taken_between_steps_bitwise_the_same(
+        compiling, executable):
+    """A simulator node compiles its steps in the background and steps interpreted
+    meanwhile (Simulation.compile(wait=False)): the compiled steps are taken between two
+    steps, the trajectory bitwise the interpreted one across the switch (the sleigh's
+    dopri5 control carried on, the cart–pendulum's RK4 period loop, the satellite's
+    projection in the loop)."""
+    rows = compiled_in_the_background(shipped_simulation(executable), executable)
+    steppings = [stepping for stepping, _ in rows]
+    assert steppings[:5] == ['compiling'] * 5 and set(steppings[5:]) == {'compiled'}
+    interpreted = published_states(shipped_simulation(executable), executable)
+    assert np.array_equal(np.array([state for _, state in rows[1:]]), interpreted[:-1])
+
+
+def test_a_parameter_change_while_compiling_compiles_the_new_model(compiling):
+    """A model changed while its steps compile in the background (a node's parameter
+    change) is stepped interpreted at once and compiled anew: the earlier compile, of the
+    earlier parameters, is never taken."""
+    def heavier(sim):
+        sim.model = ChaplyginSleigh(mass=2.5)
+    rows = compiled_in_the_background(shipped_simulation('sleigh_sim'), 'sleigh_sim', heavier)
+    assert rows[-1][0] == 'compiled'
+    reference = shipped_simulation('sleigh_sim')
+    period = max(1, round(1.0 / (shipped_values('sleigh_sim')['publish_rate'] * reference.dt)))
+    states = []
+    for k in range(len(rows) - 1):
+        if k == 2:
+            heavier(reference)
+        reference.advance(period)
+        states.append(reference.state)
+    assert np.array_equal(np.array([state for _, state in rows[1:]]), np.array(states))
+    assert not np.array_equal(np.array(states), published_states(
+        shipped_simulation('sleigh_sim'), 'sleigh_sim')[:-1])  # (the change shows)
+
+
 def test_nh_sim_compile_0_keeps_the_interpreted_steps(monkeypatch):
     monkeypatch.setenv('NH_SIM_COMPILE', '0')
     sim = shipped_simulation('sleigh_sim').compile()
@@ -186,9 +241,9 @@ def test_a_node_stepping_compiled_publishes_what_an_interpreted_one_does(sleighs
         topics = [f'{ns}/odom']  # (the sleigh has no joints)
         probe.listen(Odometry, topics[0])
         probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{ns}/') or {}).get('stepping')
-                       or not process.running(), 120, f'{ns} diagnostics')
+                       == stepping or not process.running(), 120,
+                       f'{ns} stepping {stepping}')  # (compiled: after the background compile)
         assert process.running(), process.output()
-        assert diagnostics_of(diagnostics, f'{ns}/')['stepping'] == stepping
         published[stepping] = {}
         for _ in range(25):
             odom, = probe.step(f'{ns}/sleigh_sim', topics).values()

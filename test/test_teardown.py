@@ -15,11 +15,13 @@ import warnings
 import rclpy
 from rclpy.exceptions import InvalidHandle
 import pytest
+from diagnostic_msgs.msg import DiagnosticArray
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from nh_sim.main import HELD_GRACE, SHUTDOWN_LIMIT, stuck_line
 from nh_sim.nodes.guarded import GuardedNode
+from rosutil import diagnostics_of
 
 # disk_sim whose first rcl finalisation blocks in native code, the GIL released, as
 # rcl_node_fini does when Fast DDS's participant deletion spins
@@ -105,8 +107,8 @@ def test_a_ctrl_c_during_the_imports_ends_the_executable_with_code_0(tmp_path):
 
 
 # sleigh_sim whose steps "compile" forever: a Python loop in place of numba's compile (its
-# passes are Python too), run where Simulation.compile's warm-up runs numba's (a thread of
-# its own, nh_sim.compiled.warm_up); 'before' signals the process as the compile is about
+# passes are Python too), run where the simulator's compile runs numba's (a thread of its
+# own, nh_sim.compiled.in_background); 'before' signals the process as the compile is about
 # to begin, 'during' once it runs. The process must end without its exit handlers while the
 # compile runs (os._exit): beside it they may find what it half made (logging.shutdown met
 # a logging handler half made by an import of numba's compile, bench/start_stop.py
@@ -126,32 +128,39 @@ def endless(function):
 compiled.compiled, compiled.enabled = endless, lambda: True  # numba's place, numba or not
 import nh_sim.simulation as simulation
 if {before!r}:
-    warm_up = simulation.Simulation._warm_up
-    def signalled_first(self):
+    in_background = simulation.in_background
+    def signalled_first(call):
         os.kill(os.getpid(), signal.SIGINT)
-        warm_up(self)
-    simulation.Simulation._warm_up = signalled_first
+        return in_background(call)
+    simulation.in_background = signalled_first
 from nh_sim.main import sleigh_sim
 sys.exit(sleigh_sim())
 '''
 
 
 @pytest.mark.parametrize('before', [True, False], ids=['before the compile', 'during it'])
-def test_a_stop_requested_by_the_compile_ends_it(tmp_path, before):
+def test_a_stop_requested_by_the_compile_ends_it(probe, tmp_path, before):
     """The compile at start (nh_sim.compiled: the rattleback's 10 s of CPU, 20-30 s on a
-    loaded machine) is not waited for: a SIGINT just before it or while it runs ends the
-    executable with code 0 and nothing else said (before: every stop of rattleback_sim
-    in bench/start_stop.py --together waited for its compile, 21-30 s, and two went past
-    the bench's 30 s), and its exit handlers do not run beside the compile (a wait for
-    the compile's thread by Thread.join, interrupted by the stop, marked the thread dead:
-    python/cpython#90882)."""
+    loaded machine) is not waited for: the simulator comes up and steps interpreted while
+    it runs (/diagnostics: stepping compiling), and a SIGINT just before it or while it
+    runs ends the executable with code 0 and nothing else said (before: every stop of
+    rattleback_sim in bench/start_stop.py --together waited for its compile, 21-30 s, and
+    two went past the bench's 30 s); its exit handlers do not run beside the compile (a
+    wait for the compile's thread by Thread.join, interrupted by the stop, marked the
+    thread dead: python/cpython#90882)."""
+    namespace = '/teardown_compile' + ('_before' if before else '')
+    diagnostics = probe.listen(DiagnosticArray, '/diagnostics')
     process = subprocess.Popen(
         [sys.executable, '-c', ENDLESS_COMPILE.format(before=before), '--ros-args', '-r',
-         '__ns:=/teardown_compile'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+         f'__ns:={namespace}'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
         stdin=subprocess.DEVNULL, start_new_session=True, text=True, cwd=tmp_path)
     try:
         if not before:
-            assert process.stdout.readline() == 'compiling\n'
+            assert 'compiling\n' in iter(process.stdout.readline, '')  # (its log may come first)
+            probe.wait_for(lambda: (diagnostics_of(diagnostics, f'{namespace}/') or {}).get(
+                'stepping') == 'compiling' or process.poll() is not None, 60.0,
+                'the simulator up while it compiles')
+            assert process.poll() is None
             os.killpg(process.pid, signal.SIGINT)
         output, _ = process.communicate(timeout=60.0)
     finally:

@@ -476,14 +476,12 @@ class SimNode(GuardedNode):
 
     def _build_simulation(self, values):
         try:
-            sim = Simulation(self._model, self._mode, self._dt, self._initial_state,
-                             values['integrator'], values['tolerance']).compile()
+            # compiled in the background (nh_sim.compiled): the node steps interpreted
+            # meanwhile (the rattleback's compile is 10 s of CPU)
+            return Simulation(self._model, self._mode, self._dt, self._initial_state,
+                              values['integrator'], values['tolerance']).compile(wait=False)
         except ValueError as error:
             raise ParameterError('integrator', str(error)) from None
-        if sim.compile_problem is not None:  # (nh_sim.compiled)
-            self.get_logger().warning(f'stepping interpreted: numba cannot compile the '
-                                      f'steps ({sim.compile_problem})')
-        return sim
 
     @property
     def sim_time(self) -> float:
@@ -658,6 +656,10 @@ class SimNode(GuardedNode):
                                   hardware_id=self._model_class.name)
         fault = self._fault()
         run_state = self._run_state()
+        stepping = self._sim.stepping
+        if self._sim.compile_problem is not None:  # (nh_sim.compiled)
+            self.warn_once('compile', f'stepping interpreted: numba cannot compile the steps '
+                                      f'({self._sim.compile_problem})')
         if fault is not None:
             status.level, status.message = DiagnosticStatus.ERROR, fault
         else:
@@ -679,7 +681,7 @@ class SimNode(GuardedNode):
             'command_timed_out': str(all(v.timed_out for v in vehicles)),
             'callback_exceptions': str(self.callback_exception_count),
             'warnings': self.warning_text,
-            'stepping': self._sim.stepping,
+            'stepping': stepping,
         } | self._clipped_diagnostics() | self._extra_diagnostics()
         stamp = msgs.time_msg(sim_time)
         self._diagnostics_pub.publish(msgs.diagnostic_array(status, values, stamp))
