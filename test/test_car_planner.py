@@ -153,10 +153,6 @@ def test_the_car_reaches_goal_poses_with_the_steering_straight(pair):
     assert pair.planner()['plant_source'] == f'from {pair.ns}/{pair.simulator}'
 
 
-@pytest.mark.skip(reason='issue 30: free-running at 4x is not yet robust on a loaded machine '
-                  '(bench/car_planning at rtf 4 under load 7-25 failed 4 of 10 goals: first '
-                  'open-loop plans ending 0.4-0.6 m off); green alone and in idle fresh-clone '
-                  'runs 16 and 18')
 def test_free_running_at_four_times_real_time(pair):
     """Free-running at real_time_factor 4, the second goal."""
     if pair.lockstep:
