@@ -104,11 +104,36 @@ def test_plans_are_se2_invariant():
         assert other.inputs(t) == pytest.approx(plan.inputs(t), abs=1e-9)
 
 
+@pytest.mark.parametrize('trailers, start, hitches, goal', [
+    (0, (0.0, 0.0, 0.0, 0.2), (), (2.0, 0.5, 0.3)),
+    (1, (0.3, 0.1, 0.2, -0.05), (0.1,), (2.0, 0.5, 0.3)),
+    (2, (0.0, 0.0, 0.0, 0.1), (0.05, -0.1), (2.0, 0.5, 0.3)),
+    (2, (0.0, 0.0, 0.0, 0.0), (0.0014, -0.001), (0.5, 0.0, 0.0)),  # just past STRAIGHT
+    (3, (0.0, 0.0, 0.0, 0.05), (0.02, -0.03, 0.04), (5.0, 0.5, 0.0))])
+def test_a_plan_from_a_bent_train_begins_where_it_stands(trailers, start, hitches, goal):
+    """From a bent train (the steering and hitch angles not 0): the plan's first state is
+    the train's, and the chain integrated from it under the plan's inputs (chain_rates,
+    independent of the planner's jets) ends at the goal with every hitch straight."""
+    plan = plan_trailers(start, hitches, goal, trailers, D, LIMITS, MAX_HITCH, 0.02)
+    assert plan.state(0.0) == pytest.approx(start, abs=1e-12)
+    assert plan.hitches(0.0) == pytest.approx(hitches, abs=1e-12)
+    headings = np.array(start[2]) - np.cumsum(hitches)  # θ_i = θ_{i−1} − β_i
+    solution = solve_ivp(lambda t, s: chain_rates(s, *plan.inputs(t)), (0.0, plan.duration),
+                         [*start, *headings], method='DOP853', rtol=1e-11, atol=1e-11)
+    final = solution.y[:, -1]
+    bends = -np.diff(np.concatenate([[final[2]], final[4:]]))
+    assert [*final[:4], *bends] == pytest.approx([*goal, 0.0] + [0.0] * trailers, abs=1e-8)
+
+
 def test_goals_the_plans_cannot_reach_are_refused_with_the_reason():
-    with pytest.raises(PlanRefused, match='not straight'):  # a correction's start: 1e-3
-        plan_trailers((0.0, 0.0, 0.0, 0.1), (0.0, 0.0), (2.0, 0.0, 0.0), 2, D, LIMITS, MAX_HITCH)
-    with pytest.raises(PlanRefused, match='not straight'):
-        plan_trailers((0.0, 0.0, 0.0, 0.0), (0.0, 0.2), (2.0, 0.0, 0.0), 2, D, LIMITS, MAX_HITCH)
+    # a train bent (past STRAIGHT) close to its goal: one gear has no room to straighten it
+    with pytest.raises(PlanRefused, match='steering within 0.6 rad and the hitches'):
+        plan_trailers((0.0, 0.0, 0.0, 0.0), (0.0014, -0.001), (0.004, 0.0, 0.0), 2, D, LIMITS,
+                      MAX_HITCH)
+    # reversing a bent train (its hitch angles unstable): none found within the limits
+    with pytest.raises(PlanRefused, match='steering within 0.6 rad and the hitches'):
+        plan_trailers((0.0, 0.0, 0.0, 0.0), (0.0, 0.157), (-2.0, 0.0, 0.0), 2, D, LIMITS,
+                      MAX_HITCH)
     # 0.5 m sideways at the same heading, in one gear: too sharp for the steering limit
     with pytest.raises(PlanRefused, match='steering within 0.6 rad and the hitches'):
         plan_trailers((0.0, 0.0, 0.0, 0.0), (0.0, 0.0), (0.0, 0.5, 0.0), 2, D, LIMITS, MAX_HITCH)

@@ -13,18 +13,23 @@ Every derivative is carried exactly as truncated Taylor series in τ (:class:`Je
 level of the chain takes one more derivative, so p_N is needed to order N + 3 for φ and
 its rate.
 
-A plan goes from a straight start (every hitch and the steering at 0) to the goal pose of
-the car with every hitch and the steering straight: p_N(τ), τ ∈ [0, 1], is the
-polynomial of degree 2N + 7 with the start's and the goal's p_N, tangents λ (cos θ_N,
-sin θ_N) (−λ in reverse: the gear is the side the goal lies on), and its derivatives
-2 … N + 3 zero at both ends (straight there to that order, so every body is aligned and
-φ = 0). λ grows (``GROWTH``) from half the distance until the steering angle and every hitch
-angle stay within their limits (``HITCH_MARGIN`` short of the jack-knife), or the goal is
-refused with the reason. The path is run on the clock τ(s) = s/T − sin(2πs/T)/(2π)
+A plan goes from the start, straight or bent (a correction's start, or a train left bent),
+to the goal pose of the car with every hitch and the steering straight: p_N(τ), τ ∈ [0, 1],
+is the polynomial of degree 2N + 7 with the start's and the goal's p_N, tangents
+λ (cos θ_N, sin θ_N) (−λ in reverse: the gear is the side the goal lies on), its
+derivatives 2 … N + 3 zero at the goal (straight there to that order, so every body is
+aligned and φ = 0) and at the start those of the start's configuration
+(:func:`start_derivatives`: its hitch angles and steering angle, at rest), so that the
+plan begins where the train stands; a start within ``STRAIGHT`` of straight is taken as
+straight (its hitch angles kept: forward they decay; its steering angle taken out along
+the plan, ω less φ_0 dτ/dt). λ grows (``GROWTH``) from half the distance until the
+steering angle and every hitch angle stay within their limits (``HITCH_MARGIN`` short of
+the jack-knife), or the goal is refused with the reason: one gear has no room to
+straighten a train bent close to its goal, and reversing a bent train (its hitch angles
+unstable) found no path within the limits in the cases tried
+(test/test_flat_trailers.py). The path is run on the clock τ(s) = s/T − sin(2πs/T)/(2π)
 (starting and ending at rest, as :class:`nh_sim.control.chained.Step`), T the shortest
-whole number of control periods within the speed and steering-rate limits. A start
-taken as straight (within ``STRAIGHT``) keeps its hitch angles (forward, they decay);
-its steering angle is taken out along the plan (ω less φ_0 dτ/dt).
+whole number of control periods within the speed and steering-rate limits.
 """
 
 from __future__ import annotations
@@ -33,12 +38,14 @@ import math
 
 import numpy as np
 from numpy.polynomial import polynomial as P
+from scipy import optimize
 
 from nh_sim.control.chained import CarSteering, PlanRefused
 from nh_sim.control.steering import pose_from_frame, pose_in_frame
 
 STRAIGHT = 1e-3       # rad: a start's hitch and steering angles within this are taken as
-#                       straight (a correction's start: the bend is carried to the end)
+#                       straight (a correction's start close to the goal, where one gear
+#                       has no room to straighten a bent train: the bend is carried on)
 HITCH_MARGIN = 0.9    # of max_hitch_angle: the plan's hitch angles stay below
 GROWTH, TRIES = 1.15, 20  # the tangent lengths tried: λ_0 × 1.15^k, λ_0 half the
 #                           distance (up to 8 distances: longer ones loop)
@@ -87,17 +94,54 @@ def unit(vx: Jet, vy: Jet):
     return vx * inverse, vy * inverse
 
 
-def hermite(start, start_tangent, end, end_tangent, flat_order: int):
-    """The coefficients (2, D + 1) of the polynomial p(τ) with p(0), p'(0), p(1), p'(1)
-    given and derivatives 2 … ``flat_order`` zero at both ends (degree 2 flat_order + 1)."""
+def hermite(start, start_derivatives, end, end_derivatives, flat_order: int):
+    """The coefficients (2, D + 1) of the polynomial p(τ) with p(0), p(1) and the
+    derivatives 1 … ``flat_order`` at both ends given (the rows of ``start_derivatives``,
+    ``end_derivatives``; degree 2 flat_order + 1)."""
     degree = 2 * flat_order + 1
     rows, values = [], []
-    for tau, value, tangent in ((0.0, start, start_tangent), (1.0, end, end_tangent)):
+    for tau, value, derivatives in ((0.0, start, start_derivatives), (1.0, end, end_derivatives)):
         for k in range(flat_order + 1):
             rows.append([math.perm(j, k) * tau ** (j - k) if j >= k else 0.0
                          for j in range(degree + 1)])
-            values.append(value if k == 0 else tangent if k == 1 else (0.0, 0.0))
+            values.append(value if k == 0 else derivatives[k - 1])
     return np.linalg.solve(np.array(rows), np.array(values, dtype=float)).T
+
+
+def start_derivatives(heading: float, hitches, steering: float, gear: int,
+                      trailer_length: float, wheelbase: float) -> np.ndarray:
+    """The derivatives 1 … N + 3 (rows) of a path p_N(τ) of the last trailer's axle at
+    unit speed whose configuration at τ = 0 is the train's: the last trailer heading
+    ``heading`` (θ_N: p_N' = ±(cos θ_N, sin θ_N), the gear's sign), the hitch angles
+    β_1 … β_N and the steering angle φ. Its derivative k ≥ 2 is taken normal to the
+    path: the configuration fixes the path's geometry to order N + 2 (its curvature κ_N,
+    κ_N's derivatives: β_N at order 2, β_{N−1} at 3, …, φ at N + 2; the chain is
+    triangular), solved one order at a time by the secant method through
+    :meth:`TrailerPlan.along` (the same chain that evaluates the plan); order N + 3
+    (φ's rate) is 0. A path at speed λ has the derivatives λ^k times these."""
+    n = len(hitches)
+    order = n + 3
+    tangent = np.array([math.cos(heading), math.sin(heading)])
+    normal = np.array([-tangent[1], tangent[0]])
+    derivatives = np.zeros((order, 2))
+    derivatives[0] = gear * tangent
+    targets = [*reversed(hitches), steering]  # order 2 … N + 2
+
+    def angle_at(k: int, component: float) -> float:
+        """The angle that order k fixes, with component ``component`` along the normal."""
+        derivatives[k - 1] = component * normal
+        coefficients = np.array([np.zeros(2), *(derivatives[j] / math.factorial(j + 1)
+                                                for j in range(order))]).T
+        cars, bends, _, _ = TrailerPlan((0.0, 0.0, 0.0), coefficients, gear, n,
+                                        trailer_length, wheelbase).along(0.0)
+        return float(bends[n + 1 - k, 0] if k <= n + 1 else cars[3, 0])
+
+    for k, target in zip(range(2, n + 3), targets):
+        if target != 0.0 or k > 2 and np.any(derivatives[1:k - 1]):
+            derivatives[k - 1] = optimize.newton(
+                lambda c: angle_at(k, c) - target, 0.0, x1=1e-3, tol=1e-14, maxiter=100) \
+                * normal
+    return derivatives
 
 
 class TrailerPlan:
@@ -109,7 +153,7 @@ class TrailerPlan:
         self.goal = tuple(float(v) for v in goal)
         self.coefficients, self.gear = coefficients, gear
         self.trailers, self.d, self.wheelbase = trailers, trailer_length, wheelbase
-        self.duration, self.steering = duration, steering  # the start's steering, taken out
+        self.duration, self.steering = duration, steering  # a start's steering, taken out
 
     def retimed(self, duration: float, steering: float) -> 'TrailerPlan':
         return TrailerPlan(self.goal, self.coefficients, self.gear, self.trailers, self.d,
@@ -179,34 +223,41 @@ class TrailerPlan:
 def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, limits,
                   max_hitch_angle: float, period: float | None = None) -> TrailerPlan:
     """The car with ``trailers`` trailers from ``start`` (x, y, θ, φ) with ``hitches``
-    straight to the car's pose ``goal`` (x, y, θ) with every hitch and the steering
-    straight, within ``limits`` (:class:`nh_sim.control.chained.Limits`) and
-    ``HITCH_MARGIN`` × ``max_hitch_angle``; :class:`PlanRefused` says why not."""
-    bent = [abs(a) for a in (start[3], *hitches)]
-    if max(bent, default=0.0) > STRAIGHT:
-        raise PlanRefused(f'the start is not straight (steering and hitch angles up to '
-                          f'{max(bent):.3g} rad): flat plans start from a straight train')
+    (β_1 … β_N: straight or bent, a correction's start) to the car's pose ``goal``
+    (x, y, θ) with every hitch and the steering straight, within ``limits``
+    (:class:`nh_sim.control.chained.Limits`) and ``HITCH_MARGIN`` × ``max_hitch_angle``;
+    :class:`PlanRefused` says why not."""
     d, n = trailer_length, trailers
     relative = pose_in_frame(goal, start[:3])  # the car's start in the goal's frame
-    theta = relative[2]
-    begin = np.array([relative[0] - n * d * math.cos(theta),
-                      relative[1] - n * d * math.sin(theta)])
+    theta, begin = relative[2], np.array(relative[:2], dtype=float)
+    for beta in hitches[:n]:  # back along the train: p_i = p_{i−1} − d (cos θ_i, sin θ_i)
+        theta -= beta
+        begin -= d * np.array([math.cos(theta), math.sin(theta)])
     end = np.array([-n * d, 0.0])
     heading_start, heading_end = np.array([math.cos(theta), math.sin(theta)]), np.array([1.0, 0])
     gear = 1 if (end - begin) @ (heading_start + heading_end) >= 0 else -1
+    straight = max((abs(a) for a in (start[3], *hitches[:n])), default=0.0) <= STRAIGHT
+    if straight:  # its steering taken out along the plan, its hitch angles kept
+        unit_start = np.zeros((n + 3, 2))
+        unit_start[0] = gear * heading_start
+    else:
+        unit_start = start_derivatives(theta, hitches[:n], start[3], gear, d, limits.wheelbase)
+    taken_out = float(start[3]) if straight else 0.0
+    powers = np.arange(1, n + 4)[:, None]
     shortest = 0.5 * max(float(np.hypot(*(end - begin))), limits.wheelbase)
     taus = np.linspace(0.0, 1.0, SAMPLES)
     for k in range(TRIES):
-        tangent = gear * shortest * GROWTH**k
-        coefficients = hermite(begin, tangent * heading_start, end, tangent * heading_end,
-                               n + 3)
+        speed_scale = shortest * GROWTH**k
+        ends = np.zeros((n + 3, 2))
+        ends[0] = gear * speed_scale * heading_end
+        coefficients = hermite(begin, unit_start * speed_scale**powers, end, ends, n + 3)
         plan = TrailerPlan(goal, coefficients, gear, n, d, limits.wheelbase)
         cars, bends, speed, phi_rate = plan.along(taus)
-        if np.max(np.abs(cars[3] + start[3] * (1 - taus))) <= limits.max_steering_angle and (
+        if np.max(np.abs(cars[3] + taken_out * (1 - taus))) <= limits.max_steering_angle and (
                 not n or np.max(np.abs(bends)) <= HITCH_MARGIN * max_hitch_angle):
             break
     else:
-        raise PlanRefused(f'no path up to a tangent of {abs(tangent):.3g} m keeps the steering '
+        raise PlanRefused(f'no path up to a tangent of {speed_scale:.3g} m keeps the steering '
                           f'within {limits.max_steering_angle} rad and the hitches within '
                           f'{HITCH_MARGIN * max_hitch_angle:.3g} rad')
     # dτ/dt peaks at 2/T: the shortest T within the speed and steering-rate limits
@@ -214,7 +265,7 @@ def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, li
                                      np.max(np.abs(phi_rate)) / limits.max_steering_rate)
     if period is not None:
         duration = math.ceil(duration / period - 1e-9) * period
-    return plan.retimed(duration, float(start[3]))
+    return plan.retimed(duration, taken_out)
 
 
 class TrailerSteering(CarSteering):
