@@ -237,11 +237,10 @@ def plan_trailers(start, hitches, goal, trailers: int, trailer_length: float, li
     heading_start, heading_end = np.array([math.cos(theta), math.sin(theta)]), np.array([1.0, 0])
     gear = 1 if (end - begin) @ (heading_start + heading_end) >= 0 else -1
     straight = max((abs(a) for a in (start[3], *hitches[:n])), default=0.0) <= STRAIGHT
-    if straight:  # its steering taken out along the plan, its hitch angles kept
-        unit_start = np.zeros((n + 3, 2))
-        unit_start[0] = gear * heading_start
-    else:
-        unit_start = start_derivatives(theta, hitches[:n], start[3], gear, d, limits.wheelbase)
+    # straight: planned as from a straight train, its steering taken out along the plan,
+    # its hitch angles kept
+    bends, steering = ((0.0,) * n, 0.0) if straight else (hitches[:n], start[3])
+    unit_start = start_derivatives(theta, bends, steering, gear, d, limits.wheelbase)
     taken_out = float(start[3]) if straight else 0.0
     powers = np.arange(1, n + 4)[:, None]
     shortest = 0.5 * max(float(np.hypot(*(end - begin))), limits.wheelbase)
